@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because PCL's config (through VTK::mpi) needs MPI::MPI_C.
+project(spacecurve VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPACECURVE_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(SPACECURVE_BUILD_TESTS "Build the gtest suite" ON)
+
+find_program(SPACECURVE_CCACHE ccache)
+if(SPACECURVE_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SPACECURVE_CCACHE})
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io filters)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+
+# One place sets the warnings of every target.
+function(spacecurve_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  if(SPACECURVE_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+set(SPACECURVE_MODULES common io filters fitting curves poses planner)
+add_library(spacecurve
+  common/src/kd_tree.cpp
+  io/src/atomic_file.cpp
+  io/src/point_reader.cpp
+  io/src/text_point_reader.cpp
+  io/src/pcl_point_reader.cpp
+  io/src/pose_csv.cpp
+  filters/src/merge_duplicates.cpp
+  filters/src/radial_outlier_rule.cpp
+  filters/src/filters_instantiate.cpp
+  fitting/src/spline_fitting.cpp
+  curves/src/cubic_spline3.cpp
+  curves/src/angle_ordering.cpp
+  curves/src/curve_sampler.cpp
+  poses/src/normal_source.cpp
+  poses/src/tangent.cpp
+  poses/src/frame.cpp
+  poses/src/pose_estimation.cpp
+  planner/src/planner.cpp
+  planner/src/plan_report_json.cpp
+)
+add_library(spacecurve::spacecurve ALIAS spacecurve)
+foreach(module ${SPACECURVE_MODULES})
+  target_include_directories(spacecurve PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${module}/include>)
+endforeach()
+# PCL's headers are not ours to warn about.
+target_include_directories(spacecurve SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
+target_compile_definitions(spacecurve PUBLIC ${PCL_DEFINITIONS})
+target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+spacecurve_warnings(spacecurve)
+
+add_subdirectory(tools)
+
+if(SPACECURVE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,74 @@
+#pragma once
+/// \file error.h
+/// \brief Typed errors of spacecurve and the command-line exit code that each maps to.
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace spacecurve {
+
+/// Exit codes of the `spacecurve` command line, one per error kind.
+enum class ExitCode : int {
+  kOk = 0,
+  kUsage = 2,     ///< unknown option, option value out of range
+  kInput = 3,     ///< a file that cannot be read or parsed
+  kData = 4,      ///< input read fine but cannot be planned (too few targets, degenerate geometry)
+  kOutput = 5,    ///< an output that cannot be written
+  kInternal = 6,  ///< a bug: an unexpected exception
+};
+
+/// \brief Base of every spacecurve exception; `what()` is one complete line for the user.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+  virtual ExitCode exitCode() const = 0;
+};
+
+/// \brief A file that cannot be read, or text that is not what was expected.
+/// \details The message reads `file:line:column: what was found; what was expected` (line and column are
+/// 1-based; 0 means "the whole file").
+class InputError : public Error {
+ public:
+  InputError(std::string file, std::size_t line, std::size_t column, const std::string& message)
+      : Error(format(file, line, column, message)), file_(std::move(file)), line_(line), column_(column) {}
+  ExitCode exitCode() const override { return ExitCode::kInput; }
+  const std::string& file() const { return file_; }
+  std::size_t line() const { return line_; }
+  std::size_t column() const { return column_; }
+
+ private:
+  static std::string format(const std::string& file, std::size_t line, std::size_t column,
+                            const std::string& message) {
+    std::string where = file;
+    if (line > 0) where += ":" + std::to_string(line);
+    if (line > 0 && column > 0) where += ":" + std::to_string(column);
+    return where + ": " + message;
+  }
+  std::string file_;
+  std::size_t line_;
+  std::size_t column_;
+};
+
+/// \brief The points were read but a stage cannot work on them (too few targets, degenerate geometry).
+class DataError : public Error {
+ public:
+  using Error::Error;
+  ExitCode exitCode() const override { return ExitCode::kData; }
+};
+
+/// \brief A configuration value out of its range, or options that contradict each other.
+class ConfigError : public Error {
+ public:
+  using Error::Error;
+  ExitCode exitCode() const override { return ExitCode::kUsage; }
+};
+
+/// \brief An output file that cannot be created, written or renamed into place.
+class OutputError : public Error {
+ public:
+  using Error::Error;
+  ExitCode exitCode() const override { return ExitCode::kOutput; }
+};
+
+}  // namespace spacecurve

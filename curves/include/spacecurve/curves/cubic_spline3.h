@@ -1,0 +1,62 @@
+#pragma once
+/// \file cubic_spline3.h
+/// \brief A piecewise cubic space curve: the spline the paper fits through the target points.
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace spacecurve::curves {
+
+/// \brief A C2 piecewise cubic curve `p(t)` in 3D, open or closed (periodic).
+/// \details Segment `i` covers `[knot(i), knot(i+1)]` and is `a + b h + c h^2 + d h^3` with
+/// `h = t - knot(i)`. A closed curve's last segment ends at its first point. Built by
+/// fitting::interpolateSpline; evaluating it needs no PCL.
+/// \code
+///   auto spline = spacecurve::fitting::interpolateSpline(targets, {});
+///   Eigen::Vector3d p = spline.position(spline.segmentCount() - 1, 0.5);  // middle of the last segment
+/// \endcode
+class CubicSpline3 {
+ public:
+  struct Segment {
+    Eigen::Vector3d a, b, c, d;
+  };
+
+  CubicSpline3() = default;
+  /// `knots` has `segments.size() + 1` increasing entries.
+  CubicSpline3(std::vector<double> knots, std::vector<Segment> segments, bool closed);
+
+  std::size_t segmentCount() const { return segments_.size(); }
+  bool closed() const { return closed_; }
+  const std::vector<double>& knots() const { return knots_; }
+  const Segment& segment(std::size_t i) const { return segments_[i]; }
+  double segmentSpan(std::size_t i) const { return knots_[i + 1] - knots_[i]; }
+
+  /// The segment that holds parameter `t` (clamped to the curve's range).
+  std::size_t segmentAt(double t) const;
+
+  /// Position, first, second derivative at local position `u` in [0, 1] of segment `i`.
+  Eigen::Vector3d position(std::size_t i, double u) const;
+  Eigen::Vector3d derivative(std::size_t i, double u) const;
+  Eigen::Vector3d secondDerivative(std::size_t i, double u) const;
+
+  /// The same by global parameter `t`.
+  Eigen::Vector3d positionAt(double t) const;
+  Eigen::Vector3d derivativeAt(double t) const;
+  Eigen::Vector3d secondDerivativeAt(double t) const;
+
+  /// Curvature `|p' x p''| / |p'|^3` at local position `u` of segment `i` (0 where `p'` vanishes).
+  double curvature(std::size_t i, double u) const;
+  /// Arc length of segment `i` from its start to local position `u` (8-point Gauss-Legendre).
+  double arcLength(std::size_t i, double u = 1.0) const;
+  /// Arc length of the whole curve.
+  double length() const;
+
+ private:
+  std::vector<double> knots_;
+  std::vector<Segment> segments_;
+  bool closed_ = false;
+};
+
+}  // namespace spacecurve::curves

@@ -1,0 +1,37 @@
+#pragma once
+/// \file spline_fitting.h
+/// \brief Interpolating cubic splines through ordered target points (the paper's section 3.1).
+
+#include <string>
+
+#include "spacecurve/common/types.h"
+#include "spacecurve/curves/cubic_spline3.h"
+
+namespace spacecurve::fitting {
+
+/// \brief How the spline's parameter advances from one target to the next.
+enum class Parameterization {
+  kCentripetal,  ///< by the square root of the chord (Lee 1989; MATLAB's cscvn): no cusps or loops
+  kChordLength,  ///< by the chord length
+  kUniform,      ///< by one per target
+};
+
+/// `centripetal`, `chord` or `uniform`; throws ConfigError otherwise.
+Parameterization parseParameterization(const std::string& name);
+const char* toString(Parameterization p);
+
+/// \brief Options of interpolateSpline.
+struct SplineFittingConfig {
+  Parameterization parameterization = Parameterization::kCentripetal;
+  /// Closed: periodic (C2 across the closing knot too), the last segment returns to the first point.
+  /// Open: natural end conditions (zero second derivative at both ends), as MATLAB's cscvn.
+  bool closed = false;
+};
+
+/// \brief The C2 cubic spline through `points` in the given order.
+/// \details Solves the tridiagonal (open) or cyclic tridiagonal (closed, Sherman-Morrison) system for the
+/// second derivatives at the knots, O(n). Needs 2 points (open) or 3 (closed).
+/// \throws DataError for too few points or two consecutive points at the same place.
+curves::CubicSpline3 interpolateSpline(const Points3& points, const SplineFittingConfig& config = {});
+
+}  // namespace spacecurve::fitting

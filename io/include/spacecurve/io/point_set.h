@@ -1,0 +1,29 @@
+#pragma once
+/// \file point_set.h
+/// \brief What a point reader returns: the points plus what it did to get them.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spacecurve/common/types.h"
+
+namespace spacecurve::io {
+
+/// \brief Points read from one file, in file order.
+struct PointSet {
+  Points3 points;
+  /// Group of each point: a text file whose header repeats `x y z` (the paper's Table 1 prints two
+  /// groups side by side) yields one group per repetition, all of group 0 first.
+  std::vector<std::size_t> group;
+  std::size_t group_count = 1;
+  /// Points with a NaN or infinite coordinate that were dropped (holes of organized PCD/PLY clouds).
+  std::size_t nan_dropped = 0;
+  /// The sensor origin of a PCD file (its VIEWPOINT), when the file states one other than the origin.
+  std::optional<Eigen::Vector3d> viewpoint;
+  /// The file the points came from, as given.
+  std::string source;
+};
+
+}  // namespace spacecurve::io

@@ -1,0 +1,23 @@
+#pragma once
+/// \file pose_csv.h
+/// \brief The pose CSV of DESIGN.md: `index,segment,u,s,x,y,z,kx,ky,kz,mx,my,mz,bx,by,bz,qw,qx,qy,qz`.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "spacecurve/poses/pose.h"
+
+namespace spacecurve::io {
+
+/// The header line of the pose CSV, without the line end.
+extern const char* const kPoseCsvHeader;
+
+/// \brief Writes the header and one row per pose, in travel order. Numbers are written in the shortest
+/// form that reads back to the same double (`std::to_chars`), so nothing is rounded away.
+void writePoseCsv(std::ostream& out, const std::vector<poses::Pose>& poses);
+
+/// Shortest round-trip text of a double.
+std::string formatNumber(double value);
+
+}  // namespace spacecurve::io

@@ -1,0 +1,77 @@
+#include "spacecurve/io/atomic_file.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "spacecurve/common/error.h"
+
+namespace spacecurve::io {
+namespace fs = std::filesystem;
+
+namespace {
+fs::path folderOf(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+bool sameFile(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+}  // namespace
+
+void checkOutputPath(const std::string& path, const std::vector<std::string>& inputs) {
+  if (path.empty()) throw OutputError("output path is empty");
+  std::error_code ec;
+  const fs::path folder = folderOf(path);
+  if (!fs::is_directory(folder, ec))
+    throw OutputError(path + ": folder '" + folder.string() + "' does not exist; expected an existing folder");
+  if (fs::is_directory(path, ec)) throw OutputError(path + ": is a folder; expected a file name");
+  for (const auto& input : inputs)
+    if (sameFile(path, input))
+      throw OutputError(path + ": is the input file; an output must not overwrite an input");
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  const fs::path target(path_);
+  std::string pattern = (folderOf(path_) / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) throw OutputError(path_ + ": cannot create a temporary file beside it: " + std::strerror(errno));
+  ::close(fd);
+  temp_path_ = pattern;
+  stream_.open(temp_path_, std::ios::binary | std::ios::trunc);
+  if (!stream_) {
+    std::remove(temp_path_.c_str());
+    throw OutputError(path_ + ": cannot open a temporary file for writing");
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    stream_.close();
+    std::remove(temp_path_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  stream_.flush();
+  const bool written = static_cast<bool>(stream_);
+  stream_.close();
+  if (!written || stream_.fail()) throw OutputError(path_ + ": write failed (disk full?)");
+  // mkstemp creates 0600; give the result the usual mode for a new file.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::chmod(temp_path_.c_str(), 0666 & ~mask);
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0)
+    throw OutputError(path_ + ": cannot rename the finished file into place: " + std::strerror(errno));
+  committed_ = true;
+}
+
+}  // namespace spacecurve::io

@@ -1,0 +1,60 @@
+// Dispatch of point files to the text or PCL readers by extension.
+#include "spacecurve/io/point_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "spacecurve/common/error.h"
+
+namespace spacecurve::io {
+namespace {
+
+std::string extensionOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+void checkReadable(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw InputError(path, 0, 0, "no such file");
+  if (std::filesystem::is_directory(status))
+    throw InputError(path, 0, 0, "is a directory; expected a point file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path, 0, 0, "is not a regular file; expected a point file");
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throw InputError(path, 0, 0, "cannot be opened for reading (permission denied?)");
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw InputError(path, 0, 0, "read error");
+  return buffer.str();
+}
+
+}  // namespace
+
+PointSet readPoints(const std::string& path, const ReadOptions& options) {
+  checkReadable(path);
+  const std::string ext = extensionOf(path);
+  if (ext == ".csv" || ext == ".txt" || ext == ".tsv" || ext == ".xyz") {
+    PointSet set = parseTextPoints(slurp(path), path, options);
+    return set;
+  }
+  if (ext == ".pcd" || ext == ".ply") {
+    if (!options.columns.empty())
+      throw ConfigError("--columns applies to text files only; " + path + " is " + ext);
+    return readPclPoints(path);
+  }
+  throw InputError(path, 0, 0,
+                   "unknown extension '" + ext + "'; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
+}
+
+}  // namespace spacecurve::io

@@ -1,0 +1,245 @@
+// Text point reader: csv / txt / tsv / xyz with an optional header row.
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "spacecurve/common/error.h"
+#include "spacecurve/io/point_reader.h"
+
+namespace spacecurve::io {
+namespace {
+
+struct Field {
+  std::string_view text;
+  std::size_t column;  // 1-based character column in the line
+};
+
+enum class Delimiter { kComma, kSemicolon, kWhitespace };
+
+const char* delimiterName(Delimiter d) {
+  switch (d) {
+    case Delimiter::kComma: return "','";
+    case Delimiter::kSemicolon: return "';'";
+    default: return "white space";
+  }
+}
+
+bool isBlank(char c) { return c == ' ' || c == '\t'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<Field> split(std::string_view line, Delimiter delimiter) {
+  std::vector<Field> fields;
+  if (delimiter == Delimiter::kWhitespace) {
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && isBlank(line[i])) ++i;
+      if (i == line.size()) break;
+      const std::size_t start = i;
+      while (i < line.size() && !isBlank(line[i])) ++i;
+      fields.push_back({line.substr(start, i - start), start + 1});
+    }
+    return fields;
+  }
+  const char sep = delimiter == Delimiter::kComma ? ',' : ';';
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = std::min(line.find(sep, start), line.size());
+    std::string_view raw = line.substr(start, end - start);
+    std::size_t lead = 0;
+    while (lead < raw.size() && isBlank(raw[lead])) ++lead;
+    fields.push_back({trim(raw), start + lead + 1});
+    if (end == line.size()) break;
+    start = end + 1;
+  }
+  return fields;
+}
+
+// Parses a whole field as a double; false if it is not a number at all.
+bool parseNumber(std::string_view text, double& value) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text.empty()) return false;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && end == text.data() + text.size();
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (out.size() >= 2 && (out.front() == '"' || out.front() == '\'') && out.back() == out.front())
+    out = out.substr(1, out.size() - 2);
+  return out;
+}
+
+// One line of the file, with its 1-based number.
+struct Line {
+  std::string_view text;
+  std::size_t number;
+};
+
+std::vector<Line> contentLines(std::string_view text) {
+  std::vector<Line> lines;
+  std::size_t number = 0, pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    ++number;
+    pos = end + 1;
+    const std::string_view content = trim(line);
+    if (content.empty() || content.front() == '#') continue;
+    lines.push_back({line, number});
+  }
+  return lines;
+}
+
+Delimiter detectDelimiter(std::string_view line) {
+  if (line.find(',') != std::string_view::npos) return Delimiter::kComma;
+  if (line.find(';') != std::string_view::npos) return Delimiter::kSemicolon;
+  return Delimiter::kWhitespace;
+}
+
+using Selection = std::vector<std::array<std::size_t, 3>>;  // per group: column of x, y, z
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
+Selection selectFromOptions(const std::vector<std::string>& columns, const std::vector<std::string>& header,
+                            std::size_t field_count, const std::string& name) {
+  if (columns.size() != 3)
+    throw ConfigError("--columns takes exactly three fields (x,y,z), got " + std::to_string(columns.size()));
+  std::array<std::size_t, 3> picked{};
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    std::size_t index = 0;
+    const std::string& c = columns[axis];
+    const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), index);
+    if (ec == std::errc() && end == c.data() + c.size()) {
+      picked[axis] = index;
+    } else {
+      const auto it = std::find(header.begin(), header.end(), lower(c));
+      if (it == header.end())
+        throw InputError(name, 0, 0,
+                         "no field named '" + c + "'; the header has: " +
+                             (header.empty() ? std::string("no header") : joined(header)));
+      picked[axis] = static_cast<std::size_t>(it - header.begin());
+    }
+    if (picked[axis] >= field_count)
+      throw InputError(name, 0, 0,
+                       "--columns asks for column " + std::to_string(picked[axis]) + " but rows have " +
+                           std::to_string(field_count) + " fields (columns count from 0)");
+  }
+  return {picked};
+}
+
+// x,y,z by header name; a header that repeats x y z gives one group per repetition.
+Selection selectFromHeader(const std::vector<std::string>& header, const std::string& name,
+                           std::size_t line) {
+  std::array<std::vector<std::size_t>, 3> positions;
+  const std::array<const char*, 3> axes{"x", "y", "z"};
+  for (std::size_t i = 0; i < header.size(); ++i)
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      if (header[i] == axes[axis]) positions[axis].push_back(i);
+  const std::size_t groups = positions[0].size();
+  if (groups == 0 || positions[1].size() != groups || positions[2].size() != groups)
+    throw InputError(name, line, 1,
+                     "header '" + joined(header) +
+                         "' has no complete x,y,z field set; expected fields named x, y and z (or --columns)");
+  Selection selection(groups);
+  for (std::size_t g = 0; g < groups; ++g)
+    for (std::size_t axis = 0; axis < 3; ++axis) selection[g][axis] = positions[axis][g];
+  return selection;
+}
+
+void checkText(std::string_view text, const std::string& name) {
+  if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
+    throw InputError(name, 0, 0, "file is empty; expected rows of x,y,z numbers");
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') ++line;
+    if (c == 0 || (c < 0x20 && c != '\n' && c != '\r' && c != '\t'))
+      throw InputError(name, line, 0, "binary data in a text file; expected rows of x,y,z numbers");
+  }
+}
+
+}  // namespace
+
+PointSet parseTextPoints(std::string_view text, const std::string& name, const ReadOptions& options) {
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+  checkText(text, name);
+  const std::vector<Line> lines = contentLines(text);
+  if (lines.empty()) throw InputError(name, 0, 0, "file holds only comments; expected rows of x,y,z numbers");
+
+  const Delimiter delimiter = detectDelimiter(lines.front().text);
+  const std::vector<Field> first = split(lines.front().text, delimiter);
+  double unused = 0;
+  const bool has_header =
+      std::any_of(first.begin(), first.end(), [&](const Field& f) { return !parseNumber(f.text, unused); }) &&
+      std::none_of(first.begin(), first.end(), [&](const Field& f) { return parseNumber(f.text, unused); });
+  std::vector<std::string> header;
+  if (has_header)
+    for (const Field& f : first) header.push_back(lower(f.text));
+  const std::size_t field_count = first.size();
+
+  Selection selection;
+  if (!options.columns.empty()) {
+    selection = selectFromOptions(options.columns, header, field_count, name);
+  } else if (has_header) {
+    selection = selectFromHeader(header, name, lines.front().number);
+  } else if (field_count == 3) {
+    selection = {{0, 1, 2}};
+  } else {
+    throw InputError(name, lines.front().number, 1,
+                     "found " + std::to_string(field_count) +
+                         " columns and no header; expected 3 (x y z), a header naming x,y,z, or --columns");
+  }
+
+  PointSet set;
+  set.source = name;
+  set.group_count = selection.size();
+  std::vector<Points3> groups(selection.size());
+  for (std::size_t l = has_header ? 1 : 0; l < lines.size(); ++l) {
+    const Line& line = lines[l];
+    const std::vector<Field> fields = split(line.text, delimiter);
+    if (fields.size() != field_count)
+      throw InputError(name, line.number, 1,
+                       "found " + std::to_string(fields.size()) + " fields; expected " +
+                           std::to_string(field_count) + " separated by " + delimiterName(delimiter));
+    for (std::size_t g = 0; g < selection.size(); ++g) {
+      Eigen::Vector3d p;
+      for (std::size_t axis = 0; axis < 3; ++axis) {
+        const Field& f = fields[selection[g][axis]];
+        const std::string axis_name(1, "xyz"[axis]);
+        if (!parseNumber(f.text, p[static_cast<int>(axis)]))
+          throw InputError(name, line.number, f.column,
+                           "'" + std::string(f.text) + "' is not a number; expected a decimal " + axis_name);
+        if (!std::isfinite(p[static_cast<int>(axis)]))
+          throw InputError(name, line.number, f.column,
+                           "'" + std::string(f.text) + "' is not finite; expected a finite " + axis_name);
+      }
+      groups[g].push_back(p);
+    }
+  }
+  if (groups.front().empty())
+    throw InputError(name, 0, 0, "header only, no data rows; expected rows of x,y,z numbers");
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    set.points.insert(set.points.end(), groups[g].begin(), groups[g].end());
+    set.group.insert(set.group.end(), groups[g].size(), g);
+  }
+  return set;
+}
+
+}  // namespace spacecurve::io

@@ -1,0 +1,53 @@
+// The plan report as JSON (nlohmann::ordered_json keeps the keys in the order written here).
+#include <nlohmann/json.hpp>
+
+#include "spacecurve/planner/planner.h"
+
+namespace spacecurve::planner {
+namespace {
+nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+}  // namespace
+
+std::string reportToJson(const PlanReport& r) {
+  nlohmann::ordered_json j;
+  j["input"] = r.input;
+  j["method"] = toString(r.method);
+  j["points_read"] = r.points_read;
+  j["groups"] = r.groups;
+  j["nan_dropped"] = r.nan_dropped;
+  nlohmann::ordered_json outliers;
+  outliers["rule"] = "|radius - median| > max_sigmas * 1.4826 * MAD, radius about the axis";
+  outliers["axis_point"] = vec(r.outlier_rule.axis.point);
+  outliers["axis_direction"] = vec(r.outlier_rule.axis.direction);
+  outliers["max_sigmas"] = r.outlier_rule.max_sigmas;
+  outliers["median_radius"] = r.median_radius;
+  outliers["sigma"] = r.radius_sigma;
+  outliers["threshold"] = r.outlier_threshold;
+  outliers["removed"] = r.outliers.size();
+  outliers["points"] = nlohmann::ordered_json::array();
+  for (const auto& o : r.outliers)
+    outliers["points"].push_back(
+        {{"index", o.index}, {"point", vec(o.point)}, {"radius", o.radius}, {"sigmas", o.sigmas}});
+  j["outliers"] = outliers;
+  nlohmann::ordered_json duplicates;
+  duplicates["radius"] = r.merge_radius;
+  duplicates["radius_automatic"] = r.merge_radius_automatic;
+  if (r.merge_radius_automatic) duplicates["target_spacing"] = r.target_spacing;
+  duplicates["merged"] = r.duplicates_merged;
+  duplicates["groups"] = r.merged_groups;
+  j["duplicates"] = duplicates;
+  j["targets"] = r.targets;
+  j["closed"] = r.closed;
+  j["largest_gap"] = r.largest_gap;
+  j["median_step"] = r.median_step;
+  j["parameterization"] = fitting::toString(r.parameterization);
+  j["subdivisions"] = r.subdivisions;
+  j["poses"] = r.poses;
+  j["arc_length"] = r.arc_length;
+  j["tangent"] = r.tangent;
+  j["normal"] = r.normal;
+  j["max_tangent_correction_deg"] = r.max_tangent_correction_deg;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace spacecurve::planner

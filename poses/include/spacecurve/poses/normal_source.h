@@ -1,0 +1,43 @@
+#pragma once
+/// \file normal_source.h
+/// \brief Where the pose normal `b` comes from: the paper's z-axis projection, a recovered axis, a surface.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "spacecurve/common/types.h"
+
+namespace spacecurve::poses {
+
+/// \brief The unit surface normal `b` at a curve point, pointing out of the material.
+class NormalSource {
+ public:
+  virtual ~NormalSource() = default;
+  /// \throws DataError where no normal is defined (a point on the axis).
+  virtual Eigen::Vector3d normalAt(const Eigen::Vector3d& p) const = 0;
+  /// A short name for reports: `z-axis`, `cylinder`, `surface`.
+  virtual std::string name() const = 0;
+};
+
+/// \brief eq. (3): project `p` onto the XOY plane; the vector from the origin to the projection,
+/// normalised, is `b`. The paper's cylinder stands on the z axis through the origin.
+class ZAxisNormal final : public NormalSource {
+ public:
+  Eigen::Vector3d normalAt(const Eigen::Vector3d& p) const override;
+  std::string name() const override { return "z-axis"; }
+};
+
+/// \brief The radial direction from an arbitrary axis (a recovered cylinder's): the component of
+/// `p - axis.point` perpendicular to `axis.direction`, normalised. With Axis::z() it equals ZAxisNormal.
+class AxisNormal final : public NormalSource {
+ public:
+  explicit AxisNormal(const Axis& axis);
+  Eigen::Vector3d normalAt(const Eigen::Vector3d& p) const override;
+  std::string name() const override { return "cylinder"; }
+
+ private:
+  Axis axis_;
+};
+
+}  // namespace spacecurve::poses

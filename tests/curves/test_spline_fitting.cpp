@@ -1,0 +1,82 @@
+#include <gtest/gtest.h>
+
+#include "spacecurve/common/error.h"
+#include "spacecurve/fitting/spline_fitting.h"
+#include "support/curves_on_cylinder.h"
+
+namespace spacecurve::fitting {
+namespace {
+
+using curves::CubicSpline3;
+
+// Relative continuity of position, first and second derivative where segment i ends and j begins.
+void expectC2(const CubicSpline3& s, std::size_t i, std::size_t j, double scale) {
+  EXPECT_LT((s.position(i, 1.0) - s.position(j, 0.0)).norm(), 1e-12 * scale) << i;
+  EXPECT_LT((s.derivative(i, 1.0) - s.derivative(j, 0.0)).norm(), 1e-9 * s.derivative(j, 0.0).norm()) << i;
+  EXPECT_LT((s.secondDerivative(i, 1.0) - s.secondDerivative(j, 0.0)).norm(),
+            1e-9 * std::max(1.0, s.secondDerivative(j, 0.0).norm()))
+      << i;
+}
+
+class SplineFittingBothParameterizations : public ::testing::TestWithParam<Parameterization> {};
+
+TEST_P(SplineFittingBothParameterizations, ClosedWaveInterpolatesAndIsC2AcrossEveryKnot) {
+  const Points3 knots = test::positions(test::closedWave(45.0, -40.0, 15.0, 3, 40));
+  const CubicSpline3 s = interpolateSpline(knots, {GetParam(), true});
+  ASSERT_EQ(s.segmentCount(), knots.size());
+  EXPECT_TRUE(s.closed());
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    EXPECT_EQ(s.position(i, 0.0), knots[i]);  // exactly through each target
+    expectC2(s, i, (i + 1) % knots.size(), 45.0);  // includes the closing knot
+  }
+}
+
+TEST_P(SplineFittingBothParameterizations, OpenHelixHasNaturalEnds) {
+  const Points3 knots = test::positions(test::helix(30.0, 4.0, 0.0, 5.0, 25));
+  const CubicSpline3 s = interpolateSpline(knots, {GetParam(), false});
+  ASSERT_EQ(s.segmentCount(), knots.size() - 1);
+  for (std::size_t i = 0; i + 1 < s.segmentCount(); ++i) expectC2(s, i, i + 1, 30.0);
+  EXPECT_LT((s.position(s.segmentCount() - 1, 1.0) - knots.back()).norm(), 1e-12 * 30);
+  EXPECT_LT(s.secondDerivative(0, 0.0).norm(), 1e-12);
+  EXPECT_LT(s.secondDerivative(s.segmentCount() - 1, 1.0).norm(), 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(All, SplineFittingBothParameterizations,
+                         ::testing::Values(Parameterization::kCentripetal, Parameterization::kChordLength,
+                                           Parameterization::kUniform));
+
+TEST(SplineFitting, ReproducesACircleAndItsLength) {
+  // A periodic cubic spline through 64 points of a circle of radius 50 stays within 1e-5 of it.
+  const double radius = 50.0;
+  Points3 knots;
+  for (int i = 0; i < 64; ++i) knots.emplace_back(radius * std::cos(i * M_PI / 32), radius * std::sin(i * M_PI / 32), 7.0);
+  const CubicSpline3 s = interpolateSpline(knots, {Parameterization::kChordLength, true});
+  for (std::size_t i = 0; i < s.segmentCount(); ++i)
+    for (double u : {0.25, 0.5, 0.75}) {
+      const Eigen::Vector3d p = s.position(i, u);
+      EXPECT_NEAR(std::hypot(p.x(), p.y()), radius, 1e-5);
+      EXPECT_NEAR(p.z(), 7.0, 1e-12);
+      EXPECT_NEAR(s.curvature(i, u), 1.0 / radius, 1e-4 / radius);
+    }
+  EXPECT_NEAR(s.length(), 2 * M_PI * radius, 1e-6 * 2 * M_PI * radius);
+}
+
+TEST(SplineFitting, CollinearEquallySpacedPointsGiveAStraightLine) {
+  Points3 knots;
+  for (int i = 0; i < 6; ++i) knots.emplace_back(1.0 + 2.0 * i, -3.0 * i, 0.5 * i);
+  const CubicSpline3 s = interpolateSpline(knots, {Parameterization::kChordLength, false});
+  for (std::size_t i = 0; i < s.segmentCount(); ++i) {
+    EXPECT_LT(s.secondDerivative(i, 0.5).norm(), 1e-12);
+    EXPECT_NEAR(s.arcLength(i), (knots[i + 1] - knots[i]).norm(), 1e-12);
+  }
+}
+
+TEST(SplineFitting, RejectsTooFewAndCoincidentPoints) {
+  EXPECT_THROW(interpolateSpline({{0, 0, 0}}, {}), DataError);
+  EXPECT_THROW(interpolateSpline({{0, 0, 0}, {1, 0, 0}}, {Parameterization::kCentripetal, true}), DataError);
+  EXPECT_THROW(interpolateSpline({{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}, {}), DataError);
+  EXPECT_THROW(parseParameterization("bogus"), ConfigError);
+}
+
+}  // namespace
+}  // namespace spacecurve::fitting

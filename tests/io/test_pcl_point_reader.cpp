@@ -1,0 +1,97 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_types.h>
+
+#include "spacecurve/common/error.h"
+#include "spacecurve/io/point_reader.h"
+
+namespace spacecurve::io {
+namespace {
+
+class PclPointReader : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("spacecurve_pcl_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+    // An organized 4x3 cloud with two NaN holes.
+    cloud_.width = 4;
+    cloud_.height = 3;
+    cloud_.is_dense = false;
+    for (int i = 0; i < 12; ++i) cloud_.push_back(pcl::PointXYZ(0.5f * i, -1.25f * i, 2.0f + i));
+    cloud_.width = 4;
+    cloud_.height = 3;
+    cloud_[5].x = std::numeric_limits<float>::quiet_NaN();
+    cloud_[9].z = std::numeric_limits<float>::infinity();
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  void expectCloud(const PointSet& set) const {
+    ASSERT_EQ(set.points.size(), 10u);
+    EXPECT_EQ(set.nan_dropped, 2u);
+    EXPECT_EQ(set.points[0], Eigen::Vector3d(0, 0, 2));
+    EXPECT_EQ(set.points[5], Eigen::Vector3d(0.5 * 6, -1.25 * 6, 8));  // after the hole at 5
+  }
+
+  std::filesystem::path dir_;
+  pcl::PointCloud<pcl::PointXYZ> cloud_;
+};
+
+TEST_F(PclPointReader, ReadsAsciiBinaryAndCompressedPcdDroppingNaN) {
+  const std::string ascii = (dir_ / "a.pcd").string(), binary = (dir_ / "b.pcd").string(),
+                    compressed = (dir_ / "c.pcd").string();
+  pcl::io::savePCDFileASCII(ascii, cloud_);
+  pcl::io::savePCDFileBinary(binary, cloud_);
+  pcl::io::savePCDFileBinaryCompressed(compressed, cloud_);
+  for (const auto& path : {ascii, binary, compressed}) expectCloud(readPoints(path));
+}
+
+TEST_F(PclPointReader, ReadsPly) {
+  const std::string path = (dir_ / "a.ply").string();
+  pcl::io::savePLYFileBinary(path, cloud_);
+  expectCloud(readPoints(path));
+}
+
+TEST_F(PclPointReader, ReadsDoublePrecisionFields) {
+  const std::string path = (dir_ / "d.pcd").string();
+  std::ofstream(path) << "VERSION .7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+                         "VIEWPOINT 1 2 3 1 0 0 0\nPOINTS 2\nDATA ascii\n0.1234567890123 2 3\n4 5 6\n";
+  const PointSet set = readPoints(path);
+  ASSERT_EQ(set.points.size(), 2u);
+  EXPECT_EQ(set.points[0].x(), 0.1234567890123);
+  ASSERT_TRUE(set.viewpoint.has_value());
+  EXPECT_EQ(*set.viewpoint, Eigen::Vector3d(1, 2, 3));
+}
+
+TEST_F(PclPointReader, RejectsGarbageAndCloudsWithoutXyz) {
+  const std::string garbage = (dir_ / "g.pcd").string();
+  std::ofstream(garbage) << "this is not a pcd file\n\x01\x02";
+  EXPECT_THROW(readPoints(garbage), InputError);
+  const std::string no_xyz = (dir_ / "n.pcd").string();
+  std::ofstream(no_xyz) << "VERSION .7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
+                           "POINTS 1\nDATA ascii\n1 2 3\n";
+  try {
+    readPoints(no_xyz);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no field 'x'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PclSample, ReadsTheMugSceneAndCountsItsHoles) {
+  const PointSet set = readPoints(std::string(SPACECURVE_SAMPLES_DIR) + "/table_scene_mug_stereo_textured.pcd");
+  EXPECT_EQ(set.points.size() + set.nan_dropped, 640u * 480u);
+  EXPECT_GT(set.nan_dropped, 0u);
+  for (const auto& p : set.points) ASSERT_TRUE(p.allFinite());
+}
+
+}  // namespace
+}  // namespace spacecurve::io

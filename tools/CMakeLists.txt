@@ -1,0 +1,4 @@
+add_executable(spacecurve_cli spacecurve.cpp plan_command.cpp)
+set_target_properties(spacecurve_cli PROPERTIES OUTPUT_NAME spacecurve)
+target_link_libraries(spacecurve_cli PRIVATE spacecurve::spacecurve CLI11::CLI11 fmt::fmt)
+spacecurve_warnings(spacecurve_cli)

@@ -1,0 +1,95 @@
+#include "plan_command.h"
+
+#include <iostream>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "spacecurve/common/error.h"
+#include "spacecurve/io/atomic_file.h"
+#include "spacecurve/io/point_reader.h"
+#include "spacecurve/io/pose_csv.h"
+
+namespace spacecurve::tools {
+namespace {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  if (text.empty()) return out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
+  CLI::App* cmd = app.add_subcommand("plan", "Plan tool poses T = [k m b p] along the curve through target points");
+  cmd->footer(
+      "Example:\n"
+      "  spacecurve plan samples/seed_table1.tsv --method paper -o poses.csv --report report.json\n"
+      "Output columns: index,segment,u,s,x,y,z,kx,ky,kz,mx,my,mz,bx,by,bz,qw,qx,qy,qz");
+  cmd->add_option("input", o.input, "Target points: .csv .txt .tsv .xyz .pcd .ply")->required();
+  cmd->add_option("-o,--output", o.output, "Pose CSV to write (default: standard output)");
+  cmd->add_option("--report", o.report, "JSON report of what each stage did");
+  cmd->add_option("--method", o.method, "paper: the seed paper's method (z axis, eq. 1-5)")
+      ->check(CLI::IsMember({"paper"}));
+  cmd->add_option("--subdivisions", o.config.subdivisions, "Equal parameter steps between targets")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--closed", o.closed, "Whether the curve closes: auto, yes, no")
+      ->check(CLI::IsMember({"auto", "yes", "no"}));
+  cmd->add_option("--parameterization", o.parameterization, "Spline parameter: centripetal, chord, uniform")
+      ->check(CLI::IsMember({"centripetal", "chord", "uniform"}));
+  cmd->add_option("--merge-radius", o.config.duplicates.radius,
+                  "Merge points closer than this (input units); 0 = 0.2 x target spacing")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--outlier-sigmas", o.config.outliers.max_sigmas,
+                  "Radial outlier cut in robust sigmas (1.4826 MAD)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--columns", o.columns, "Text fields of x,y,z: names (nx,ny,nz) or 0-based indices (3,4,5)");
+  return cmd;
+}
+
+void runPlan(PlanOptions& o) {
+  o.config.method = planner::parseMethod(o.method);
+  o.config.closure = curves::parseClosure(o.closed);
+  o.config.parameterization = fitting::parseParameterization(o.parameterization);
+  o.config.validate();
+  // Check every output before any work, so that a bad path costs nothing and leaves nothing.
+  if (!o.output.empty()) io::checkOutputPath(o.output, {o.input});
+  if (!o.report.empty()) io::checkOutputPath(o.report, {o.input});
+  if (!o.output.empty() && !o.report.empty()) io::checkOutputPath(o.report, {o.output});
+
+  io::ReadOptions read_options;
+  read_options.columns = splitList(o.columns);
+  const io::PointSet input = io::readPoints(o.input, read_options);
+  const planner::PlanResult result = planner::plan(input, o.config);
+
+  std::optional<io::AtomicFile> csv, report;
+  if (!o.output.empty()) {
+    csv.emplace(o.output);
+    io::writePoseCsv(csv->stream(), result.poses);
+  }
+  if (!o.report.empty()) {
+    report.emplace(o.report);
+    report->stream() << planner::reportToJson(result.report);
+  }
+  if (csv) csv->commit();
+  if (report) report->commit();
+  if (!csv) io::writePoseCsv(std::cout, result.poses);
+
+  const planner::PlanReport& r = result.report;
+  std::cerr << fmt::format(
+      "spacecurve plan: {} points read, {} outlier(s) removed, {} duplicate(s) merged (radius {:.4g}), {} targets, "
+      "{}, {} poses -> {}{}; largest tangent correction {:.4g} deg\n",
+      r.points_read, r.outliers.size(), r.duplicates_merged, r.merge_radius, r.targets, r.closed ? "closed" : "open",
+      r.poses, o.output.empty() ? "stdout" : o.output, o.report.empty() ? "" : "; report -> " + o.report,
+      r.max_tangent_correction_deg);
+}
+
+}  // namespace spacecurve::tools

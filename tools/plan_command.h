@@ -1,0 +1,29 @@
+#pragma once
+// `spacecurve plan`: options parsed into a PlannerConfig, results written through atomic files.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "spacecurve/planner/planner.h"
+
+namespace spacecurve::tools {
+
+struct PlanOptions {
+  std::string input;
+  std::string output;  ///< empty: the CSV goes to standard output
+  std::string report;
+  std::string columns;
+  std::string method = "paper";
+  std::string closed = "auto";
+  std::string parameterization = "centripetal";
+  planner::PlannerConfig config;
+};
+
+/// Registers the subcommand; `options` must outlive the app.
+CLI::App* addPlanCommand(CLI::App& app, PlanOptions& options);
+
+/// Runs it; throws spacecurve::Error on failure.
+void runPlan(PlanOptions& options);
+
+}  // namespace spacecurve::tools
