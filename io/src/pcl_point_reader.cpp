@@ -8,6 +8,7 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/point_reader.h"
+#include "pcl_header_check.h"
 
 namespace spacecurve::io {
 namespace {
@@ -74,6 +75,11 @@ PointSet readPclPoints(const std::string& path) {
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   const bool is_ply = path.size() >= 4 && (path.compare(path.size() - 4, 4, ".ply") == 0 ||
                                            path.compare(path.size() - 4, 4, ".PLY") == 0);
+  if (is_ply) {
+    detail::checkPlyHeader(path);
+  } else {
+    detail::checkPcdHeader(path);
+  }
   int status = -1;
   try {
     if (is_ply) {

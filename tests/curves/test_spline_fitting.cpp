@@ -46,17 +46,20 @@ INSTANTIATE_TEST_SUITE_P(All, SplineFittingBothParameterizations,
                                            Parameterization::kUniform));
 
 TEST(SplineFitting, ReproducesACircleAndItsLength) {
-  // A periodic cubic spline through 64 points of a circle of radius 50 stays within 1e-5 of it.
+  // A periodic cubic spline through 64 points of a circle of radius 50. Interpolation error bounds for
+  // cubic splines with step h: |e| <= 5/384 h^4 max|f''''| and |e''| <= 3/8 h^2 max|f''''| (Hall & Meyer
+  // 1976); with f'''' = 1/R^3 for the circle in arc length.
   const double radius = 50.0;
+  const double h = 2 * radius * std::sin(M_PI / 64), f4 = 1.0 / (radius * radius * radius);
   Points3 knots;
   for (int i = 0; i < 64; ++i) knots.emplace_back(radius * std::cos(i * M_PI / 32), radius * std::sin(i * M_PI / 32), 7.0);
   const CubicSpline3 s = interpolateSpline(knots, {Parameterization::kChordLength, true});
   for (std::size_t i = 0; i < s.segmentCount(); ++i)
     for (double u : {0.25, 0.5, 0.75}) {
       const Eigen::Vector3d p = s.position(i, u);
-      EXPECT_NEAR(std::hypot(p.x(), p.y()), radius, 1e-5);
+      EXPECT_NEAR(std::hypot(p.x(), p.y()), radius, 5.0 / 384 * std::pow(h, 4) * f4);
       EXPECT_NEAR(p.z(), 7.0, 1e-12);
-      EXPECT_NEAR(s.curvature(i, u), 1.0 / radius, 1e-4 / radius);
+      EXPECT_NEAR(s.curvature(i, u), 1.0 / radius, 3.0 / 8 * h * h * f4);
     }
   EXPECT_NEAR(s.length(), 2 * M_PI * radius, 1e-6 * 2 * M_PI * radius);
 }

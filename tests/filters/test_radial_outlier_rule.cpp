@@ -10,9 +10,10 @@ namespace spacecurve::filters {
 namespace {
 
 TEST(RadialOutlierRule, RejectsOnlyTheGrossOutliersOfANoisyCylinder) {
-  // Radius 45, radial noise sigma 0.5, about a tilted offset axis; 3 outliers 6-8 off the surface.
+  // Radius 45, radial noise uniform in +-1 about a tilted offset axis; 3 outliers 6-8 off the surface.
+  // Uniform noise has MAD 0.5, robust sigma 0.74 and a 3.5-sigma cut at 2.6: no good point can cross it.
   std::mt19937 rng(11);
-  std::normal_distribution<double> noise(0.0, 0.5);
+  std::uniform_real_distribution<double> noise(-1.0, 1.0);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), height(-60, 0);
   const Axis axis{{2.0, -1.0, 0.0}, Eigen::Vector3d(0.1, 0.05, 1.0).normalized()};
   const Eigen::Vector3d e1 = axis.direction.unitOrthogonal(), e2 = axis.direction.cross(e1);
@@ -26,8 +27,8 @@ TEST(RadialOutlierRule, RejectsOnlyTheGrossOutliersOfANoisyCylinder) {
   const RadialOutlierResult result = findRadialOutliers(points, config);
   EXPECT_EQ(result.outliers, (std::vector<std::size_t>{0, 1, 2}));
   EXPECT_EQ(result.inliers.size(), 197u);
-  EXPECT_NEAR(result.median_radius, 45.0, 0.15);
-  EXPECT_NEAR(result.sigma, 0.5, 0.1);
+  EXPECT_NEAR(result.median_radius, 45.0, 0.25);
+  EXPECT_NEAR(result.sigma, 1.4826 * 0.5, 0.1);
 }
 
 TEST(RadialOutlierRule, EqualRadiiKeepEverythingAndEmptyIsEmpty) {

@@ -86,6 +86,31 @@ TEST_F(PclPointReader, RejectsGarbageAndCloudsWithoutXyz) {
   }
 }
 
+TEST_F(PclPointReader, RejectsTruncatedAndLyingPcdHeaders) {
+  const std::string binary = (dir_ / "b.pcd").string();
+  pcl::io::savePCDFileBinary(binary, cloud_);
+  const auto full = std::filesystem::file_size(binary);
+  std::filesystem::resize_file(binary, full - 20);
+  EXPECT_THROW(readPoints(binary), InputError);
+  const std::string compressed = (dir_ / "c.pcd").string();
+  pcl::io::savePCDFileBinaryCompressed(compressed, cloud_);
+  std::filesystem::resize_file(compressed, std::filesystem::file_size(compressed) - 5);
+  EXPECT_THROW(readPoints(compressed), InputError);
+  const std::string lying = (dir_ / "l.pcd").string();
+  std::ofstream(lying) << "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 5\nHEIGHT 1\n"
+                          "POINTS 5\nDATA ascii\n1 2 3\n4 5 6\n";
+  try {
+    readPoints(lying);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("header says 5 points, file has 2"), std::string::npos) << e.what();
+  }
+  const std::string faces = (dir_ / "f.ply").string();
+  std::ofstream(faces) << "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+                          "end_header\n3 0 1 2\n";
+  EXPECT_THROW(readPoints(faces), InputError);
+}
+
 TEST(PclSample, ReadsTheMugSceneAndCountsItsHoles) {
   const PointSet set = readPoints(std::string(SPACECURVE_SAMPLES_DIR) + "/table_scene_mug_stereo_textured.pcd");
   EXPECT_EQ(set.points.size() + set.nan_dropped, 640u * 480u);

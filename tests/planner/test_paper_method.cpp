@@ -68,8 +68,12 @@ TEST(PaperMethod, OpenHelixAboutZ) {
   ASSERT_EQ(result.poses.size(), 39u * 10 + 1);
   expectFramesAndEq3(result);
   expectTargetsAndAnalyticNormals(result, truth);
-  // The spline between targets stays close to the helix: poses within 0.01 of the cylinder.
-  for (const auto& pose : result.poses) EXPECT_NEAR(pose.position().head<2>().norm(), 30.0, 0.01);
+  // The spline between targets stays close to the helix: within 0.001 of the cylinder away from the ends;
+  // the natural end conditions (zero curvature) pull the end segments in (decaying by about 0.27 per segment) by up to h^2 / (8 R) = 0.06.
+  for (const auto& pose : result.poses) {
+    const bool end = pose.segment < 4 || pose.segment + 5 > result.report.targets;
+    EXPECT_NEAR(pose.position().head<2>().norm(), 30.0, end ? 0.06 : 0.001) << pose.segment;
+  }
 }
 
 TEST(PaperMethod, SubdivisionsAndClosureAreHonoured) {

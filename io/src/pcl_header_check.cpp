@@ -1,0 +1,204 @@
+#include "pcl_header_check.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "spacecurve/common/error.h"
+
+namespace spacecurve::io::detail {
+namespace {
+
+constexpr std::uint64_t kMaxPoints = 1ull << 36;
+
+std::vector<std::string> tokens(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> out;
+  for (std::string t; in >> t;) out.push_back(t);
+  return out;
+}
+
+bool toCount(const std::string& text, std::uint64_t& value) {
+  if (text.empty() || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; })) return false;
+  if (text.size() > 12) return false;
+  value = std::stoull(text);
+  return true;
+}
+
+// Reads the next header line; false at end of file. Strips '\r'.
+bool nextLine(std::ifstream& in, std::string& line, std::size_t& number) {
+  if (!std::getline(in, line)) return false;
+  ++number;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return true;
+}
+
+std::uint64_t remainingBytes(std::ifstream& in, const std::string& path) {
+  const auto at = in.tellg();
+  const auto size = std::filesystem::file_size(path);
+  return at < 0 ? 0 : size - static_cast<std::uint64_t>(at);
+}
+
+std::uint64_t countDataLines(std::ifstream& in, std::uint64_t enough) {
+  std::uint64_t lines = 0;
+  std::string line;
+  while (lines < enough && std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
+  return lines;
+}
+
+}  // namespace
+
+void checkPcdHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::map<std::string, std::vector<std::string>> keys;
+  std::map<std::string, std::size_t> line_of;
+  std::string line;
+  std::size_t number = 0;
+  static const std::vector<std::string> kKeywords{"VERSION", "FIELDS", "SIZE",   "TYPE", "COUNT",
+                                                  "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  while (keys.count("DATA") == 0) {
+    if (!nextLine(in, line, number) || number > 1000)
+      throw InputError(path, number, 0, "PCD header has no DATA line; expected a PCD header ending in DATA");
+    if (line.empty() || line[0] == '#') continue;
+    const auto t = tokens(line);
+    if (t.empty()) continue;
+    if (std::find(kKeywords.begin(), kKeywords.end(), t[0]) == kKeywords.end())
+      throw InputError(path, number, 1, "'" + t[0].substr(0, 40) + "' is not a PCD header keyword; expected VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS or DATA");
+    keys[t[0]] = std::vector<std::string>(t.begin() + 1, t.end());
+    line_of[t[0]] = number;
+  }
+  for (const char* required : {"FIELDS", "SIZE", "TYPE", "WIDTH"})
+    if (keys.count(required) == 0) throw InputError(path, 0, 0, std::string("PCD header has no ") + required + " line");
+  const std::size_t fields = keys["FIELDS"].size();
+  if (keys.count("COUNT") == 0) keys["COUNT"] = std::vector<std::string>(fields, "1");
+  for (const char* list : {"SIZE", "TYPE", "COUNT"})
+    if (keys[list].size() != fields)
+      throw InputError(path, line_of[list], 0, std::string(list) + " has " + std::to_string(keys[list].size()) +
+                                                 " entries; expected one per field (" + std::to_string(fields) + ")");
+  std::uint64_t point_step = 0;
+  for (std::size_t f = 0; f < fields; ++f) {
+    std::uint64_t size = 0, count = 0;
+    if (!toCount(keys["SIZE"][f], size) || (size != 1 && size != 2 && size != 4 && size != 8))
+      throw InputError(path, line_of["SIZE"], 0, "SIZE '" + keys["SIZE"][f] + "'; expected 1, 2, 4 or 8");
+    if (keys["TYPE"][f] != "F" && keys["TYPE"][f] != "I" && keys["TYPE"][f] != "U")
+      throw InputError(path, line_of["TYPE"], 0, "TYPE '" + keys["TYPE"][f] + "'; expected F, I or U");
+    if (!toCount(keys["COUNT"][f], count) || count == 0 || count > 1u << 20)
+      throw InputError(path, line_of["COUNT"], 0, "COUNT '" + keys["COUNT"][f] + "'; expected a positive count");
+    point_step += size * count;
+  }
+  std::uint64_t width = 0, height = 1, points = 0;
+  if (keys["WIDTH"].size() != 1 || !toCount(keys["WIDTH"][0], width))
+    throw InputError(path, line_of["WIDTH"], 0, "WIDTH is not a count");
+  if (keys.count("HEIGHT") && (keys["HEIGHT"].size() != 1 || !toCount(keys["HEIGHT"][0], height)))
+    throw InputError(path, line_of["HEIGHT"], 0, "HEIGHT is not a count");
+  if (width * height > kMaxPoints) throw InputError(path, line_of["WIDTH"], 0, "WIDTH x HEIGHT is implausibly large");
+  points = width * height;
+  if (keys.count("POINTS")) {
+    std::uint64_t stated = 0;
+    if (keys["POINTS"].size() != 1 || !toCount(keys["POINTS"][0], stated))
+      throw InputError(path, line_of["POINTS"], 0, "POINTS is not a count");
+    if (stated != points)
+      throw InputError(path, line_of["POINTS"], 0, "POINTS " + std::to_string(stated) + " disagrees with WIDTH x HEIGHT = " + std::to_string(points));
+  }
+  if (points == 0) throw InputError(path, line_of["WIDTH"], 0, "PCD holds no points; expected at least one");
+  const std::string data = keys["DATA"].empty() ? "" : keys["DATA"][0];
+  const std::uint64_t expected = points * point_step;
+  if (data == "ascii") {
+    const std::uint64_t lines = countDataLines(in, points);
+    if (lines < points)
+      throw InputError(path, 0, 0, "truncated: header says " + std::to_string(points) + " points, file has " + std::to_string(lines) + " data lines");
+  } else if (data == "binary") {
+    const std::uint64_t have = remainingBytes(in, path);
+    if (have < expected)
+      throw InputError(path, 0, 0, "truncated binary PCD: header says " + std::to_string(points) + " points (" + std::to_string(expected) + " bytes), file has " + std::to_string(have));
+  } else if (data == "binary_compressed") {
+    std::uint32_t sizes[2] = {0, 0};
+    const std::uint64_t have = remainingBytes(in, path);
+    if (have < 8 || !in.read(reinterpret_cast<char*>(sizes), 8))
+      throw InputError(path, 0, 0, "truncated compressed PCD: no size words after the header");
+    if (sizes[1] != expected)
+      throw InputError(path, 0, 0, "compressed PCD unpacks to " + std::to_string(sizes[1]) + " bytes; header says " + std::to_string(expected));
+    if (have - 8 < sizes[0])
+      throw InputError(path, 0, 0, "truncated compressed PCD: " + std::to_string(sizes[0]) + " compressed bytes stated, " + std::to_string(have - 8) + " present");
+  } else {
+    throw InputError(path, line_of["DATA"], 0, "DATA '" + data + "'; expected ascii, binary or binary_compressed");
+  }
+}
+
+void checkPlyHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::size_t number = 0;
+  if (!nextLine(in, line, number) || line != "ply") throw InputError(path, 1, 1, "not a PLY file; expected 'ply' on the first line");
+  std::string format;
+  struct Element {
+    std::string name;
+    std::uint64_t count = 0;
+    std::uint64_t size = 0;  // bytes per element in binary, 0 if it has list properties
+    bool has_list = false;
+    std::vector<std::string> properties;
+  };
+  std::vector<Element> elements;
+  static const std::map<std::string, int> kSizes{{"char", 1},  {"uchar", 1},  {"int8", 1},    {"uint8", 1},
+                                                 {"short", 2}, {"ushort", 2}, {"int16", 2},   {"uint16", 2},
+                                                 {"int", 4},   {"uint", 4},   {"int32", 4},   {"uint32", 4},
+                                                 {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+  while (true) {
+    if (!nextLine(in, line, number) || number > 10000) throw InputError(path, number, 0, "PLY header has no end_header");
+    const auto t = tokens(line);
+    if (t.empty() || t[0] == "comment" || t[0] == "obj_info") continue;
+    if (t[0] == "end_header") break;
+    if (t[0] == "format") {
+      if (t.size() < 2 || (t[1] != "ascii" && t[1] != "binary_little_endian" && t[1] != "binary_big_endian"))
+        throw InputError(path, number, 1, "unknown PLY format; expected ascii, binary_little_endian or binary_big_endian");
+      format = t[1];
+    } else if (t[0] == "element") {
+      Element e;
+      if (t.size() != 3 || !toCount(t[2], e.count) || e.count > kMaxPoints)
+        throw InputError(path, number, 1, "malformed element line; expected 'element NAME COUNT'");
+      e.name = t[1];
+      elements.push_back(e);
+    } else if (t[0] == "property") {
+      if (elements.empty()) throw InputError(path, number, 1, "property before any element");
+      Element& e = elements.back();
+      if (t.size() >= 2 && t[1] == "list") {
+        e.has_list = true;
+        if (t.size() >= 5) e.properties.push_back(t[4]);
+      } else if (t.size() == 3 && kSizes.count(t[1])) {
+        e.size += static_cast<std::uint64_t>(kSizes.at(t[1]));
+        e.properties.push_back(t[2]);
+      } else {
+        throw InputError(path, number, 1, "malformed property line; expected 'property TYPE NAME'");
+      }
+    } else {
+      throw InputError(path, number, 1, "'" + t[0].substr(0, 40) + "' is not a PLY header keyword");
+    }
+  }
+  if (format.empty()) throw InputError(path, 0, 0, "PLY header has no format line");
+  const auto vertex = std::find_if(elements.begin(), elements.end(), [](const Element& e) { return e.name == "vertex"; });
+  if (vertex == elements.end() || vertex->count == 0)
+    throw InputError(path, 0, 0, "PLY has no vertices (faces only?); expected an 'element vertex N' with N > 0");
+  for (const char* axis : {"x", "y", "z"})
+    if (std::find(vertex->properties.begin(), vertex->properties.end(), axis) == vertex->properties.end())
+      throw InputError(path, 0, 0, std::string("PLY vertices have no property '") + axis + "'");
+  if (format == "ascii") {
+    if (countDataLines(in, vertex->count) < vertex->count) throw InputError(path, 0, 0, "truncated PLY: fewer vertex lines than the header says");
+    return;
+  }
+  std::uint64_t needed = 0;  // bytes up to the end of the vertices, where every element before is fixed-size
+  for (auto e = elements.begin(); e != elements.end(); ++e) {
+    if (e->has_list) return;  // sizes vary; leave it to PCL
+    needed += e->count * e->size;
+    if (e == vertex) break;
+  }
+  if (remainingBytes(in, path) < needed)
+    throw InputError(path, 0, 0, "truncated binary PLY: its vertices need " + std::to_string(needed) + " bytes");
+}
+
+}  // namespace spacecurve::io::detail
