@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # One place sets the warnings of every target.
 function(spacecurve_warnings target)
@@ -45,6 +46,10 @@ add_library(spacecurve
   filters/src/radial_outlier_rule.cpp
   filters/src/filters_instantiate.cpp
   fitting/src/spline_fitting.cpp
+  fitting/src/cylinder_fit.cpp
+  fitting/src/cylinder_hypotheses.cpp
+  fitting/src/cylinder_refinement.cpp
+  fitting/src/plane_removal.cpp
   curves/src/cubic_spline3.cpp
   curves/src/angle_ordering.cpp
   curves/src/curve_sampler.cpp
@@ -63,7 +68,7 @@ endforeach()
 target_include_directories(spacecurve SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_compile_definitions(spacecurve PUBLIC ${PCL_DEFINITIONS})
-target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json)
 spacecurve_warnings(spacecurve)
 
 add_subdirectory(tools)

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <pcl/console/print.h>
 
+#include "fit_cylinder_command.h"
 #include "plan_command.h"
 #include "spacecurve/common/error.h"
 
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "Let PCL print its own messages");
   spacecurve::tools::PlanOptions plan_options;
   CLI::App* plan = spacecurve::tools::addPlanCommand(app, plan_options);
+  spacecurve::tools::FitCylinderOptions fit_options;
+  CLI::App* fit = spacecurve::tools::addFitCylinderCommand(app, fit_options);
 
   try {
     app.parse(argc, argv);
@@ -32,6 +35,7 @@ int main(int argc, char** argv) {
   pcl::console::setVerbosityLevel(verbose ? pcl::console::L_INFO : pcl::console::L_ALWAYS);
   try {
     if (plan->parsed()) spacecurve::tools::runPlan(plan_options);
+    if (fit->parsed()) spacecurve::tools::runFitCylinder(fit_options);
   } catch (const spacecurve::Error& e) {
     std::cerr << "spacecurve: error: " << e.what() << "\n";
     return static_cast<int>(e.exitCode());

@@ -16,6 +16,8 @@ enum class ExitCode : int {
   kData = 4,      ///< input read fine but cannot be planned (too few targets, degenerate geometry)
   kOutput = 5,    ///< an output that cannot be written
   kInternal = 6,  ///< a bug: an unexpected exception
+  kDegenerate = 7,  ///< the points cannot define the model (collinear, on a plane but on no circle)
+  kNoModel = 8,     ///< no model within the limits explains enough points ("no cylinder found")
 };
 
 /// \brief Base of every spacecurve exception; `what()` is one complete line for the user.
@@ -55,6 +57,26 @@ class DataError : public Error {
  public:
   using Error::Error;
   ExitCode exitCode() const override { return ExitCode::kData; }
+};
+
+/// \brief The points cannot define the model at all: collinear points, points on a plane off any circle.
+class DegenerateError : public Error {
+ public:
+  using Error::Error;
+  ExitCode exitCode() const override { return ExitCode::kDegenerate; }
+};
+
+/// \brief Hypotheses were tried but none within the limits explains enough points.
+class NoModelError : public Error {
+ public:
+  NoModelError(const std::string& message, std::size_t best_inliers)
+      : Error(message), best_inliers_(best_inliers) {}
+  ExitCode exitCode() const override { return ExitCode::kNoModel; }
+  /// Inliers of the best candidate that was rejected (0 if no candidate passed the limits).
+  std::size_t bestInliers() const { return best_inliers_; }
+
+ private:
+  std::size_t best_inliers_;
 };
 
 /// \brief A configuration value out of its range, or options that contradict each other.

@@ -1,0 +1,51 @@
+#pragma once
+/// \file parallel.h
+/// \brief Deterministic parallel loops: fixed blocks, partial results combined in block order, so the
+/// result is bit-identical for any thread count.
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace spacecurve {
+
+/// The thread count to use: `requested` if positive, else OpenMP's default (1 without OpenMP).
+inline int resolveThreads(int requested) {
+#ifdef _OPENMP
+  return requested > 0 ? requested : omp_get_max_threads();
+#else
+  (void)requested;
+  return 1;
+#endif
+}
+
+/// \brief Sums `Partial`s over `[0, n)`: `f(begin, end, partial)` fills one block's partial result.
+/// `Partial` must value-initialise to zero and provide `+=`. Blocks are fixed (independent of threads).
+template <class Partial, class F>
+Partial blockedReduce(std::size_t n, int num_threads, F&& f, std::size_t block = 16384) {
+  const std::size_t blocks = (n + block - 1) / block;
+  std::vector<Partial> partial(blocks);
+  const int threads = std::max(1, std::min<int>(resolveThreads(num_threads), static_cast<int>(blocks)));
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+  for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(blocks); ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * block;
+    f(begin, std::min(n, begin + block), partial[static_cast<std::size_t>(b)]);
+  }
+  Partial total{};
+  for (const Partial& p : partial) total += p;
+  return total;
+}
+
+/// \brief `f(i)` for every `i` in `[0, n)`, in parallel; `f` must write only its own outputs.
+template <class F>
+void parallelFor(std::size_t n, int num_threads, F&& f) {
+  const int threads = std::max(1, resolveThreads(num_threads));
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1 && n > 1024)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) f(static_cast<std::size_t>(i));
+}
+
+}  // namespace spacecurve

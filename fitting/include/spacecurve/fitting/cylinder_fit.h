@@ -1,0 +1,76 @@
+#pragma once
+/// \file cylinder_fit.h
+/// \brief PCL-free cylinder recovery: robust hypotheses (RANSAC/MSAC) and a geometric least-squares
+/// refinement, from sparse target points on one curve as well as from dense scans, with or without normals.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "spacecurve/common/types.h"
+#include "spacecurve/fitting/cylinder_model.h"
+
+namespace spacecurve::fitting {
+
+/// \brief Options of fitCylinder; every length is in the input's units.
+struct CylinderFitConfig {
+  /// Inlier distance to the surface. 0 (default): automatic. Hypotheses are scored with 1 % of the
+  /// bounding-box diagonal; after refinement the threshold becomes 5 robust sigmas (1.4826 MAD) of the
+  /// inliers' distances, re-estimated until it settles.
+  double distance_threshold = 0.0;
+  double radius_min = 0.0;  ///< smallest radius accepted
+  double radius_max = 0.0;  ///< largest radius accepted; 0: the bounding-box diagonal
+  std::optional<Eigen::Vector3d> axis_prior;  ///< expected axis direction (sign does not matter)
+  double axis_prior_max_angle_deg = 90.0;     ///< largest angle between the axis and the prior
+  /// Without normals: axis directions searched (evenly spread over the hemisphere or the prior's cone).
+  int directions = 2000;
+  /// Cap of hypotheses: 3-point circles per direction (without normals), 2-point pairs (with normals).
+  /// The adaptive stop rule `log(1 - confidence) / log(1 - w^s)` usually ends much earlier.
+  int max_iterations = 1000;
+  double confidence = 0.999;
+  std::uint64_t seed = 1;                 ///< same seed, same input, any thread count: same result
+  std::size_t max_scoring_points = 400;   ///< hypotheses are scored on a random subsample this large
+  std::size_t max_refinement_points = 50000;  ///< the threshold is settled on a subsample this large
+  int refinement_iterations = 50;         ///< Levenberg-Marquardt iterations per refinement
+  double min_inlier_fraction = 0.1;       ///< fewer inliers than this fraction: no cylinder found
+  /// Clouds of at least this many points without normals are dense: normals are estimated for the
+  /// scoring subsample (PCA of `normal_neighbours` nearest points) and 2-point hypotheses are used.
+  std::size_t dense_points = 5000;
+  int normal_neighbours = 20;
+  std::size_t max_dense_scoring_points = 2000;  ///< scoring subsample of a dense cloud
+  std::size_t max_normal_tree_points = 200000;  ///< normals are estimated within a subsample this large
+  double max_normal_angle_deg = 30.0;           ///< largest angle between a normal and the radial direction
+  int num_threads = 0;                    ///< OpenMP threads; 0: all
+
+  /// \throws ConfigError for a value out of range.
+  void validate() const;
+};
+
+/// \brief The fitted model and which points are its inliers.
+struct CylinderFitResult {
+  CylinderModel model;
+  std::vector<std::size_t> inliers;  ///< indices into the input, ascending
+  std::size_t hypotheses = 0;        ///< hypotheses scored
+  bool used_normals = false;
+};
+
+/// \brief Recovers the cylinder that most points lie on.
+/// \details Without normals, a search over axis directions: for each direction the points are projected
+/// onto the plane perpendicular to it and a circle is found by 3-point RANSAC with MSAC scoring (a
+/// threshold widened by how far the grid direction may be off); the best directions are refined. With
+/// normals (one per point, any sign), 2-point hypotheses: the axis is `n1 x n2`. Refinement is
+/// Levenberg-Marquardt on `|distance to axis| - radius` over the inliers, 5 parameters (two for the
+/// direction, two for the axis point, the radius), analytic Jacobian, OpenMP over points.
+/// \throws DataError for fewer than 6 points; DegenerateError for collinear points or points on one
+/// plane that lie on no circle; NoModelError when no hypothesis within the limits explains enough points.
+/// \code
+///   spacecurve::fitting::CylinderFitConfig config;
+///   config.radius_min = 20; config.radius_max = 100;
+///   auto fit = spacecurve::fitting::fitCylinder(points, nullptr, config);
+///   std::cout << fit.model.radius << " " << fit.model.axis.direction.transpose() << "\n";
+/// \endcode
+CylinderFitResult fitCylinder(const Points3& points, const Points3* normals = nullptr,
+                              const CylinderFitConfig& config = {});
+
+}  // namespace spacecurve::fitting

@@ -1,0 +1,41 @@
+#pragma once
+/// \file plane_removal.h
+/// \brief Removing dominant planes (a table, a floor) before a cylinder is sought in a scene.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "spacecurve/common/types.h"
+
+namespace spacecurve::fitting {
+
+/// \brief Options of removeDominantPlanes.
+struct PlaneRemovalConfig {
+  int max_planes = 1;              ///< planes to remove at most
+  double distance_threshold = 0.0;  ///< inlier distance; 0: 0.5 % of the bounding-box diagonal
+  double min_fraction = 0.2;       ///< a plane is removed only if it holds this fraction of the points left
+  int max_iterations = 500;        ///< 3-point hypotheses per plane (adaptive stop ends earlier)
+  std::size_t max_scoring_points = 2000;
+  std::uint64_t seed = 1;
+  int num_threads = 0;
+};
+
+/// \brief A removed plane `normal . x = offset`.
+struct Plane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  double offset = 0.0;
+  std::size_t inliers = 0;
+};
+
+struct PlaneRemovalResult {
+  std::vector<std::size_t> kept;  ///< indices of the points off every removed plane, ascending
+  std::vector<Plane> planes;      ///< in the order removed
+  double threshold = 0.0;
+};
+
+/// \brief RANSAC (MSAC) planes from 3-point samples on a subsample, refined by PCA of all their inliers;
+/// each plane that holds at least `min_fraction` of the remaining points is removed. Empty in, empty out.
+PlaneRemovalResult removeDominantPlanes(const Points3& points, const PlaneRemovalConfig& config = {});
+
+}  // namespace spacecurve::fitting

@@ -1,0 +1,288 @@
+#include "spacecurve/fitting/cylinder_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "cylinder_hypotheses.h"
+#include "cylinder_refinement.h"
+#include "spacecurve/common/error.h"
+#include "spacecurve/common/kd_tree.h"
+#include "spacecurve/common/parallel.h"
+#include "spacecurve/common/random.h"
+
+namespace spacecurve::fitting {
+namespace {
+
+using detail::Candidate;
+using detail::Cylinder;
+
+constexpr std::size_t kMinPoints = 6;
+
+struct Shape {
+  double diagonal = 0.0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d spread = Eigen::Vector3d::Zero();  ///< standard deviations along the principal axes, descending
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  ///< principal directions, matching columns
+};
+
+Shape shapeOf(const Points3& points, const std::vector<std::size_t>& sample) {
+  Shape s;
+  Eigen::Vector3d lo = points[sample[0]], hi = lo;
+  for (const std::size_t i : sample) {
+    lo = lo.cwiseMin(points[i]);
+    hi = hi.cwiseMax(points[i]);
+    s.centroid += points[i];
+  }
+  s.centroid /= static_cast<double>(sample.size());
+  s.diagonal = (hi - lo).norm();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const std::size_t i : sample) {
+    const Eigen::Vector3d v = points[i] - s.centroid;
+    cov += v * v.transpose();
+  }
+  cov /= static_cast<double>(sample.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  for (int k = 0; k < 3; ++k) {
+    s.spread[k] = std::sqrt(std::max(0.0, eig.eigenvalues()[2 - k]));
+    s.axes.col(k) = eig.eigenvectors().col(2 - k);
+  }
+  return s;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+std::vector<std::size_t> within(const std::vector<double>& e, const std::vector<std::size_t>& of, double t) {
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < e.size(); ++k)
+    if (std::abs(e[k]) <= t) out.push_back(of[k]);
+  return out;
+}
+
+struct Settled {
+  Cylinder cylinder;
+  double threshold = 0.0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+// Alternates inlier selection and refinement on `subset` until the inlier set and threshold settle.
+Settled settle(const Points3& points, const std::vector<std::size_t>& subset, const Candidate& start,
+               double coarse, double fixed_threshold, double floor, const CylinderFitConfig& config) {
+  Settled s{start.cylinder, start.threshold, 0, false};
+  std::vector<std::size_t> previous;
+  for (int round = 0; round < 10; ++round) {
+    const auto e = detail::residuals(points, &subset, s.cylinder, config.num_threads);
+    const auto inliers = within(e, subset, s.threshold);
+    if (inliers.size() < kMinPoints) break;
+    const detail::Refined r =
+        detail::refineCylinder(points, inliers, s.cylinder, config.refinement_iterations, config.num_threads);
+    s.cylinder = r.cylinder;
+    s.iterations += r.iterations;
+    s.converged = r.converged;
+    double next = fixed_threshold;
+    if (fixed_threshold <= 0.0) {
+      std::vector<double> abs_e = detail::residuals(points, &inliers, s.cylinder, config.num_threads);
+      for (double& v : abs_e) v = std::abs(v);
+      next = std::clamp(5.0 * 1.4826 * median(abs_e), floor, coarse);
+    }
+    const bool stable = inliers == previous && std::abs(next - s.threshold) <= 0.02 * s.threshold;
+    s.threshold = next;
+    if (stable) break;
+    previous = inliers;
+  }
+  return s;
+}
+
+double msac(const std::vector<double>& e, double t) {
+  double score = 0.0;
+  for (const double v : e) score += std::min(v * v, t * t);
+  return score;
+}
+
+Eigen::Vector3d canonical(Eigen::Vector3d d) {
+  d.normalize();
+  const int k = std::abs(d.z()) > 1e-12 ? 2 : (std::abs(d.y()) > 1e-12 ? 1 : 0);
+  return d[k] < 0 ? Eigen::Vector3d(-d) : d;
+}
+
+std::string count(std::size_t n) { return std::to_string(n); }
+
+// PCA normals of the sample points from their nearest neighbours within a subsample of the cloud.
+Points3 estimateNormals(const Points3& points, const std::vector<std::size_t>& sample, const CylinderFitConfig& config) {
+  const auto tree_indices = sampleIndices(points.size(), config.max_normal_tree_points, config.seed + 3);
+  Points3 tree_points;
+  tree_points.reserve(tree_indices.size());
+  for (const std::size_t i : tree_indices) tree_points.push_back(points[i]);
+  const KdTree3 tree(tree_points);
+  Points3 normals(sample.size(), Eigen::Vector3d::Zero());
+  parallelFor(sample.size(), config.num_threads, [&](std::size_t k) {
+    const auto near = tree.nearest(points[sample[k]], static_cast<std::size_t>(config.normal_neighbours));
+    if (near.size() < 3) return;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& nb : near) mean += tree_points[nb.index];
+    mean /= static_cast<double>(near.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& nb : near) cov += (tree_points[nb.index] - mean) * (tree_points[nb.index] - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    normals[k] = eig.eigenvectors().col(0);
+  });
+  return normals;
+}
+
+}  // namespace
+
+void CylinderFitConfig::validate() const {
+  if (distance_threshold < 0.0) throw ConfigError("cylinder threshold must be >= 0 (0 = automatic)");
+  if (radius_min < 0.0 || radius_max < 0.0) throw ConfigError("cylinder radius limits must be >= 0");
+  if (radius_max > 0.0 && radius_max < radius_min)
+    throw ConfigError("cylinder radius-max " + std::to_string(radius_max) + " is below radius-min " +
+                      std::to_string(radius_min));
+  if (!(axis_prior_max_angle_deg > 0.0) || axis_prior_max_angle_deg > 90.0)
+    throw ConfigError("axis prior max angle must be in (0, 90] degrees");
+  if (axis_prior && !(axis_prior->norm() > 0.0)) throw ConfigError("axis prior direction is zero");
+  if (directions < 1) throw ConfigError("directions must be >= 1");
+  if (max_iterations < 1) throw ConfigError("max iterations must be >= 1");
+  if (!(confidence > 0.0 && confidence < 1.0)) throw ConfigError("confidence must be in (0, 1)");
+  if (max_scoring_points < kMinPoints || max_refinement_points < kMinPoints)
+    throw ConfigError("scoring and refinement subsamples must hold at least 6 points");
+  if (!(min_inlier_fraction > 0.0 && min_inlier_fraction <= 1.0))
+    throw ConfigError("min inlier fraction must be in (0, 1]");
+  if (normal_neighbours < 3) throw ConfigError("normal neighbours must be >= 3");
+  if (!(max_normal_angle_deg > 0.0 && max_normal_angle_deg <= 90.0))
+    throw ConfigError("max normal angle must be in (0, 90] degrees");
+}
+
+CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, const CylinderFitConfig& config) {
+  config.validate();
+  const std::size_t n = points.size();
+  if (n < kMinPoints)
+    throw DataError("a cylinder needs at least 6 points, got " + count(n));
+  if (normals && normals->size() != n) throw ConfigError("normals must match the points one to one");
+
+  const Shape shape = shapeOf(points, sampleIndices(n, 100000, config.seed));
+  if (!(shape.diagonal > 0.0)) throw DegenerateError("all points are at the same place; no cylinder fits them");
+  const double coarse = config.distance_threshold > 0.0 ? config.distance_threshold : 0.01 * shape.diagonal;
+  const double floor = 1e-9 * shape.diagonal;
+  if (shape.spread[1] < 0.1 * coarse)
+    throw DegenerateError("the points are collinear (spread " + std::to_string(shape.spread[1]) +
+                          " across their line); no cylinder axis can be recovered");
+  const bool planar = shape.spread[2] < 0.1 * coarse;
+
+  detail::HypothesisLimits limits{coarse, config.radius_min, config.radius_max > 0.0 ? config.radius_max : shape.diagonal,
+                                  config.max_iterations, config.confidence, config.seed, config.num_threads};
+  CylinderFitResult result;
+  std::vector<Candidate> candidates;
+  const bool dense = normals == nullptr && n >= config.dense_points;
+  const bool use_normals = (normals != nullptr || dense) && !planar;
+  const auto scoring =
+      sampleIndices(n, use_normals ? config.max_dense_scoring_points : config.max_scoring_points, config.seed + 1);
+  if (use_normals) {
+    Points3 sample_normals;
+    if (normals) {
+      for (const std::size_t i : scoring) sample_normals.push_back((*normals)[i]);
+    } else {
+      sample_normals = estimateNormals(points, scoring, config);
+    }
+    candidates = detail::pairsWithNormals(points, scoring, sample_normals, config.max_normal_angle_deg * M_PI / 180.0,
+                                          limits, 4, result.hypotheses);
+  } else {
+    double spacing = 0.0;
+    std::vector<Eigen::Vector3d> directions;
+    if (planar) {  // on one plane: only a circle in it, axis along the plane normal, can hold them
+      directions = {shape.axes.col(2)};
+    } else {
+      const Eigen::Vector3d centre = config.axis_prior ? *config.axis_prior : Eigen::Vector3d::UnitZ();
+      const double cap = config.axis_prior ? config.axis_prior_max_angle_deg * M_PI / 180.0 : M_PI / 2;
+      directions = detail::directionGrid(centre, cap, config.directions, spacing);
+    }
+    candidates = detail::searchDirections(points, scoring, directions, 0.7 * spacing, limits, 4, result.hypotheses);
+  }
+  result.used_normals = use_normals;
+  if (candidates.empty())
+    throw NoModelError("no cylinder found: no hypothesis has a radius in [" + std::to_string(limits.radius_min) +
+                           ", " + std::to_string(limits.radius_max) + "]; best candidate has 0 inliers",
+                       0);
+
+  // Refine every candidate on a subsample and keep the one that explains it best at the coarse threshold.
+  const auto subset = sampleIndices(n, config.max_refinement_points, config.seed + 2);
+  Settled best;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (const Candidate& c : candidates) {
+    const Settled s = settle(points, subset, c, coarse, config.distance_threshold, floor, config);
+    if (s.cylinder.radius < limits.radius_min || s.cylinder.radius > limits.radius_max) continue;
+    const double score = msac(detail::residuals(points, &subset, s.cylinder, config.num_threads), coarse);
+    if (score < best_score) {
+      best_score = score;
+      best = s;
+    }
+  }
+  if (!std::isfinite(best_score))
+    throw NoModelError("no cylinder found: every candidate's refined radius leaves [" +
+                           std::to_string(limits.radius_min) + ", " + std::to_string(limits.radius_max) +
+                           "]; best candidate has " + count(candidates.front().inliers) + " inliers (of the " +
+                           count(scoring.size()) + "-point scoring sample)",
+                       candidates.front().inliers);
+  // Final pass over every point at the settled threshold.
+  const auto e = detail::residuals(points, nullptr, best.cylinder, config.num_threads);
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  std::vector<std::size_t> inliers = within(e, all, best.threshold);
+  if (inliers.size() >= kMinPoints && n > subset.size()) {
+    const detail::Refined r = detail::refineCylinder(points, inliers, best.cylinder, 10, config.num_threads);
+    best.cylinder = r.cylinder;
+    best.iterations += r.iterations;
+    inliers = within(detail::residuals(points, nullptr, best.cylinder, config.num_threads), all, best.threshold);
+  }
+
+  CylinderModel& model = result.model;
+  model.radius = best.cylinder.radius;
+  model.threshold = best.threshold;
+  model.iterations = static_cast<int>(result.hypotheses) + best.iterations;
+  model.converged = best.converged;
+  model.axis.direction = canonical(best.cylinder.axis.direction);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const std::size_t i : inliers) centroid += points[i];
+  if (!inliers.empty()) centroid /= static_cast<double>(inliers.size());
+  model.axis.point = detail::pointNearest(best.cylinder.axis, centroid);
+  model.inliers = inliers.size();
+  double sse = 0.0;
+  for (const std::size_t i : inliers) sse += std::pow(model.signedDistance(points[i]), 2);
+  model.rms = inliers.empty() ? 0.0 : std::sqrt(sse / static_cast<double>(inliers.size()));
+  result.inliers = std::move(inliers);
+
+  const auto needed = std::max<std::size_t>(kMinPoints, static_cast<std::size_t>(std::ceil(config.min_inlier_fraction * n)));
+  if (model.inliers < needed) {
+    if (planar)
+      throw DegenerateError("the points lie on one plane but on no circle (best circle holds " +
+                            count(model.inliers) + " of " + count(n) + " points)");
+    throw NoModelError("no cylinder found: best candidate has " + count(model.inliers) + " inliers of " + count(n) +
+                           " points, " + count(needed) + " needed (radius " + std::to_string(model.radius) + ")",
+                       model.inliers);
+  }
+  if (model.radius < limits.radius_min || model.radius > limits.radius_max)
+    throw NoModelError("no cylinder found: the best fit has radius " + std::to_string(model.radius) +
+                           ", outside [" + std::to_string(limits.radius_min) + ", " +
+                           std::to_string(limits.radius_max) + "]; best candidate has " + count(model.inliers) +
+                           " inliers",
+                       model.inliers);
+  if (config.axis_prior) {
+    const double angle = std::acos(std::min(1.0, std::abs(model.axis.direction.dot(config.axis_prior->normalized()))));
+    if (angle > config.axis_prior_max_angle_deg * M_PI / 180.0 + 1e-12)
+      throw NoModelError("no cylinder found: the best fit's axis is " + std::to_string(angle * 180 / M_PI) +
+                             " degrees from the prior; best candidate has " + count(model.inliers) + " inliers",
+                         model.inliers);
+  }
+  return result;
+}
+
+}  // namespace spacecurve::fitting

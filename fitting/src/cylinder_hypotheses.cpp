@@ -1,0 +1,222 @@
+#include "cylinder_hypotheses.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "spacecurve/common/parallel.h"
+#include "spacecurve/common/random.h"
+
+namespace spacecurve::fitting::detail {
+namespace {
+
+// Circle through three 2D points (centre, radius); false when they are (nearly) collinear.
+bool circleThrough(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                   Eigen::Vector2d& centre, double& radius) {
+  const Eigen::Vector2d ab = b - a, ac = c - a;
+  const double d = 2.0 * (ab.x() * ac.y() - ab.y() * ac.x());
+  const double scale = ab.squaredNorm() * ac.squaredNorm();
+  if (!(d * d > 1e-18 * scale)) return false;
+  const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
+  const Eigen::Vector2d offset((ac.y() * ab2 - ab.y() * ac2) / d, (ab.x() * ac2 - ac.x() * ab2) / d);
+  centre = a + offset;
+  radius = offset.norm();
+  return std::isfinite(radius);
+}
+
+// Adaptive RANSAC stop: iterations needed to draw one all-inlier sample of `size` with `confidence`.
+int neededIterations(double inlier_ratio, int size, double confidence, int cap) {
+  const double all_in = std::pow(std::clamp(inlier_ratio, 1e-9, 1.0), size);
+  if (all_in >= 1.0 - 1e-12) return 1;
+  const double n = std::log(1.0 - confidence) / std::log(1.0 - all_in);
+  return static_cast<int>(std::min<double>(cap, std::ceil(n)));
+}
+
+struct Scored {
+  double score = std::numeric_limits<double>::infinity();
+  std::size_t inliers = 0;
+};
+
+// MSAC over projected points; stops early once it cannot beat `bound`.
+Scored scoreCircle(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d& centre, double radius,
+                   double threshold, double bound) {
+  Scored s;
+  s.score = 0.0;
+  const double t2 = threshold * threshold;
+  for (const auto& p : q) {
+    const double e = (p - centre).norm() - radius;
+    const double e2 = e * e;
+    if (e2 <= t2) {
+      s.score += e2;
+      ++s.inliers;
+    } else {
+      s.score += t2;
+    }
+    if (s.score > bound) return {std::numeric_limits<double>::infinity(), 0};
+  }
+  return s;
+}
+
+std::vector<Candidate> keepDistinct(std::vector<Candidate> all, std::size_t keep, double min_angle) {
+  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) {
+    return a.score != b.score ? a.score < b.score : a.inliers > b.inliers;
+  });
+  std::vector<Candidate> out;
+  const double min_cos = std::cos(min_angle);
+  for (const auto& c : all) {
+    if (!std::isfinite(c.score)) break;
+    const bool near = std::any_of(out.begin(), out.end(), [&](const Candidate& o) {
+      return std::abs(o.cylinder.axis.direction.dot(c.cylinder.axis.direction)) > min_cos;
+    });
+    if (!near) out.push_back(c);
+    if (out.size() >= keep) break;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> directionGrid(const Eigen::Vector3d& centre, double max_angle_rad, int count,
+                                           double& spacing) {
+  const double cap = 1.0 - std::cos(std::min(max_angle_rad, M_PI / 2));
+  const Eigen::Vector3d z = centre.normalized();
+  const Eigen::Vector3d x = z.unitOrthogonal(), y = z.cross(x);
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    const double h = 1.0 - cap * (i + 0.5) / count;  // cos of the angle from the centre
+    const double r = std::sqrt(std::max(0.0, 1.0 - h * h));
+    out.push_back(h * z + r * std::cos(golden * i) * x + r * std::sin(golden * i) * y);
+  }
+  spacing = std::sqrt(2.0 * M_PI * cap / std::max(count, 1));
+  return out;
+}
+
+std::vector<Candidate> searchDirections(const Points3& points, const std::vector<std::size_t>& sample,
+                                        const std::vector<Eigen::Vector3d>& directions, double angular_error,
+                                        const HypothesisLimits& limits, std::size_t keep,
+                                        std::size_t& hypotheses) {
+  std::vector<Candidate> best(directions.size());
+  std::vector<std::size_t> tried(directions.size(), 0);
+  const std::size_t m = sample.size();
+  parallelFor(directions.size(), limits.num_threads, [&](std::size_t di) {
+    const Eigen::Vector3d d = directions[di].normalized();
+    const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
+    std::vector<Eigen::Vector2d> q(m);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t k = 0; k < m; ++k) {
+      const Eigen::Vector3d& p = points[sample[k]];
+      q[k] = Eigen::Vector2d(p.dot(e1), p.dot(e2));
+      lo = std::min(lo, p.dot(d));
+      hi = std::max(hi, p.dot(d));
+    }
+    // A grid direction is up to `angular_error` off the true axis: points smear by up to half the extent
+    // times that angle, so the threshold is widened by it for this coarse stage.
+    const double threshold = limits.threshold + 0.5 * (hi - lo) * std::sin(angular_error);
+    SplitMix64 rng(limits.seed ^ (0x9E3779B97F4A7C15ull * (di + 1)));
+    Candidate& out = best[di];
+    out.score = std::numeric_limits<double>::infinity();
+    int needed = limits.max_iterations;
+    for (int it = 0; it < needed; ++it) {
+      ++tried[di];
+      const std::size_t a = rng.below(m), b = rng.below(m), c = rng.below(m);
+      if (a == b || b == c || a == c) continue;
+      Eigen::Vector2d centre;
+      double radius = 0.0;
+      if (!circleThrough(q[a], q[b], q[c], centre, radius)) continue;
+      if (radius < limits.radius_min || radius > limits.radius_max) continue;
+      const Scored s = scoreCircle(q, centre, radius, threshold, out.score);
+      if (s.score < out.score) {
+        out.score = s.score;
+        out.inliers = s.inliers;
+        out.threshold = threshold;
+        out.cylinder.axis.direction = d;
+        out.cylinder.axis.point = centre.x() * e1 + centre.y() * e2;
+        out.cylinder.radius = radius;
+        needed = neededIterations(static_cast<double>(s.inliers) / m, 3, limits.confidence, limits.max_iterations);
+      }
+    }
+  });
+  for (const std::size_t t : tried) hypotheses += t;
+  // Directions compete on a common footing: the smear-widened thresholds differ, so normalise by them.
+  for (auto& c : best)
+    if (std::isfinite(c.score)) c.score /= c.threshold * c.threshold;
+  return keepDistinct(std::move(best), keep, 3.0 * angular_error);
+}
+
+std::vector<Candidate> pairsWithNormals(const Points3& points, const std::vector<std::size_t>& sample,
+                                        const Points3& sample_normals, double max_normal_angle,
+                                        const HypothesisLimits& limits, std::size_t keep, std::size_t& hypotheses) {
+  const std::size_t m = sample.size();
+  const double t2 = limits.threshold * limits.threshold, min_cos = std::cos(max_normal_angle);
+  // Hypotheses are drawn serially (one stream of random numbers), scored in parallel, in batches so that
+  // the adaptive stop rule can end the loop; results do not depend on the thread count.
+  SplitMix64 rng(limits.seed);
+  std::vector<Candidate> found;
+  double best = std::numeric_limits<double>::infinity();
+  int needed = limits.max_iterations, drawn = 0;
+  constexpr int kBatch = 64;
+  while (drawn < needed) {
+    const int batch = std::min(kBatch, needed - drawn);
+    std::vector<std::pair<std::size_t, std::size_t>> pairs(static_cast<std::size_t>(batch));
+    for (auto& p : pairs) p = {rng.below(m), rng.below(m)};
+    drawn += batch;
+    hypotheses += static_cast<std::size_t>(batch);
+    std::vector<Candidate> scored(pairs.size());
+    parallelFor(pairs.size(), limits.num_threads, [&](std::size_t h) {
+      Candidate& c = scored[h];
+      c.score = std::numeric_limits<double>::infinity();
+      const auto [a, b] = pairs[h];
+      if (a == b) return;
+      const Eigen::Vector3d n1 = sample_normals[a].normalized(), n2 = sample_normals[b].normalized();
+      Eigen::Vector3d d = n1.cross(n2);
+      if (!(d.norm() > std::sin(2.0 * M_PI / 180.0))) return;
+      d.normalize();
+      const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
+      const Eigen::Vector3d& p1 = points[sample[a]];
+      const Eigen::Vector3d& p2 = points[sample[b]];
+      const Eigen::Vector2d q1(p1.dot(e1), p1.dot(e2)), q2(p2.dot(e1), p2.dot(e2));
+      const Eigen::Vector2d m1 = Eigen::Vector2d(n1.dot(e1), n1.dot(e2)).normalized();
+      const Eigen::Vector2d m2 = Eigen::Vector2d(n2.dot(e1), n2.dot(e2)).normalized();
+      Eigen::Matrix2d lines;
+      lines << m1, -m2;
+      if (std::abs(lines.determinant()) < 1e-6) return;
+      const Eigen::Vector2d ts = lines.inverse() * (q2 - q1);
+      const Eigen::Vector2d centre = q1 + ts[0] * m1;
+      const double radius = 0.5 * ((q1 - centre).norm() + (q2 - centre).norm());
+      if (!std::isfinite(radius) || radius < limits.radius_min || radius > limits.radius_max) return;
+      c.cylinder.axis = {centre.x() * e1 + centre.y() * e2, d};
+      c.cylinder.radius = radius;
+      c.threshold = limits.threshold;
+      c.score = 0.0;
+      for (std::size_t k = 0; k < m; ++k) {
+        const Eigen::Vector3d v = points[sample[k]] - c.cylinder.axis.point;
+        const Eigen::Vector3d w = v - v.dot(d) * d;
+        const double rho = w.norm(), e = rho - radius;
+        const bool aligned = rho > 0.0 && std::abs(w.dot(sample_normals[k])) >= min_cos * rho * sample_normals[k].norm();
+        if (aligned && e * e <= t2) {
+          ++c.inliers;
+          c.score += e * e;
+        } else {
+          c.score += t2;
+        }
+      }
+      c.score /= t2;
+    });
+    for (auto& c : scored) {
+      if (!std::isfinite(c.score)) continue;
+      if (c.score < best) {
+        best = c.score;
+        needed = std::max(drawn, neededIterations(static_cast<double>(c.inliers) / m, 2, limits.confidence,
+                                                  limits.max_iterations));
+      }
+      found.push_back(c);
+    }
+  }
+  return keepDistinct(std::move(found), keep, 5.0 * M_PI / 180.0);
+}
+
+}  // namespace spacecurve::fitting::detail

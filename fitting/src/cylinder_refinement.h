@@ -1,0 +1,35 @@
+#pragma once
+// Geometric least-squares refinement of a cylinder (Levenberg-Marquardt, 5 parameters, analytic Jacobian).
+
+#include <cstddef>
+#include <vector>
+
+#include "spacecurve/common/types.h"
+
+namespace spacecurve::fitting::detail {
+
+struct Cylinder {
+  Axis axis;
+  double radius = 0.0;
+};
+
+struct Refined {
+  Cylinder cylinder;
+  double rms = 0.0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+/// Minimises sum_i (|(x_i - p) x d| - r)^2 over the points `indices` of `points`, from `start`.
+/// The result's axis point is the one nearest the points' centroid.
+Refined refineCylinder(const Points3& points, const std::vector<std::size_t>& indices, const Cylinder& start,
+                       int max_iterations, int num_threads);
+
+/// Distance |(x - p) x d| - r of each point of `indices` (or of every point when `indices` is null).
+std::vector<double> residuals(const Points3& points, const std::vector<std::size_t>* indices, const Cylinder& c,
+                              int num_threads);
+
+/// The axis point nearest `centroid`.
+Eigen::Vector3d pointNearest(const Axis& axis, const Eigen::Vector3d& centroid);
+
+}  // namespace spacecurve::fitting::detail

@@ -1,0 +1,135 @@
+#include "fit_cylinder_command.h"
+
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "spacecurve/common/error.h"
+#include "spacecurve/io/atomic_file.h"
+#include "spacecurve/io/point_reader.h"
+
+namespace spacecurve::tools {
+namespace {
+
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  return out;
+}
+
+nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+Eigen::Vector3d parseVector(const std::string& text, const std::string& what) {
+  const auto parts = splitCommas(text);
+  Eigen::Vector3d v;
+  try {
+    if (parts.size() != 3) throw std::invalid_argument("count");
+    for (int k = 0; k < 3; ++k) {
+      std::size_t used = 0;
+      v[k] = std::stod(parts[static_cast<std::size_t>(k)], &used);
+      if (used != parts[static_cast<std::size_t>(k)].size()) throw std::invalid_argument("trailing");
+    }
+  } catch (const std::exception&) {
+    throw ConfigError(what + " '" + text + "': expected three numbers x,y,z");
+  }
+  if (!v.allFinite()) throw ConfigError(what + " '" + text + "': expected finite numbers");
+  return v;
+}
+
+CLI::App* addFitCylinderCommand(CLI::App& app, FitCylinderOptions& o) {
+  CLI::App* cmd = app.add_subcommand("fit-cylinder", "Recover a cylinder (axis, radius) with RANSAC + least squares");
+  cmd->footer(
+      "Examples:\n"
+      "  spacecurve fit-cylinder samples/seed_table1.tsv --json\n"
+      "  spacecurve fit-cylinder samples/table_scene_mug_stereo_textured.pcd --remove-planes 1 \\\n"
+      "      --radius-min 0.02 --radius-max 0.08 --json");
+  cmd->add_option("input", o.input, "Points: .csv .txt .tsv .xyz .pcd .ply")->required();
+  cmd->add_flag("--json", o.json, "Print the model as one JSON object");
+  cmd->add_option("-o,--output", o.output, "Write the JSON to this file instead of standard output");
+  cmd->add_option("--threshold", o.config.distance_threshold, "Inlier distance; 0 = automatic (5 robust sigmas)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--radius-min", o.config.radius_min, "Smallest radius accepted")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--radius-max", o.config.radius_max, "Largest radius accepted; 0 = bounding-box diagonal")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--axis-prior", o.axis_prior, "Expected axis direction x,y,z");
+  cmd->add_option("--max-angle", o.config.axis_prior_max_angle_deg, "Largest angle from --axis-prior, degrees")
+      ->check(CLI::Range(0.001, 90.0))->capture_default_str();
+  cmd->add_option("--max-iterations", o.config.max_iterations, "Hypotheses per direction (or pairs with normals)")
+      ->check(CLI::Range(1, 1000000))->capture_default_str();
+  cmd->add_option("--seed", o.config.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--threads", o.config.num_threads, "OpenMP threads; 0 = all")->check(CLI::Range(0, 1024));
+  cmd->add_option("--min-inliers", o.config.min_inlier_fraction, "Smallest inlier fraction of a cylinder")
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+  cmd->add_option("--remove-planes", o.planes.max_planes,
+                  "Remove up to N dominant planes (a table) first; each must hold 20% of the points")
+      ->check(CLI::Range(0, 10))->capture_default_str();
+  cmd->add_option("--plane-threshold", o.planes.distance_threshold, "Plane inlier distance; 0 = 0.5% of the diagonal")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--columns", o.columns, "Text fields of x,y,z: names or 0-based indices");
+  return cmd;
+}
+
+void runFitCylinder(FitCylinderOptions& o) {
+  if (!o.axis_prior.empty()) o.config.axis_prior = parseVector(o.axis_prior, "--axis-prior");
+  o.config.validate();
+  if (!o.output.empty()) io::checkOutputPath(o.output, {o.input});
+  io::ReadOptions read_options;
+  if (!o.columns.empty()) read_options.columns = splitCommas(o.columns);
+  const io::PointSet input = io::readPoints(o.input, read_options);
+
+  o.planes.seed = o.config.seed;
+  o.planes.num_threads = o.config.num_threads;
+  const fitting::PlaneRemovalResult planes = fitting::removeDominantPlanes(input.points, o.planes);
+  Points3 kept;
+  kept.reserve(planes.kept.size());
+  for (const std::size_t i : planes.kept) kept.push_back(input.points[i]);
+  const fitting::CylinderFitResult fit = fitting::fitCylinder(kept, nullptr, o.config);
+  const fitting::CylinderModel& m = fit.model;
+
+  nlohmann::ordered_json j;
+  j["axis_point"] = vec(m.axis.point);
+  j["axis_direction"] = vec(m.axis.direction);
+  j["radius"] = m.radius;
+  j["inliers"] = m.inliers;
+  j["rms"] = m.rms;
+  j["threshold"] = m.threshold;
+  j["points"] = input.points.size();
+  j["nan_dropped"] = input.nan_dropped;
+  j["points_fitted"] = kept.size();
+  j["planes_removed"] = nlohmann::ordered_json::array();
+  for (const auto& p : planes.planes)
+    j["planes_removed"].push_back({{"normal", vec(p.normal)}, {"offset", p.offset}, {"inliers", p.inliers}});
+  j["tilt_from_z_deg"] = fitting::tiltFromZDegrees(m.axis);
+  j["offset_from_z"] = fitting::offsetFromZ(m.axis);
+  j["iterations"] = m.iterations;
+  j["hypotheses"] = fit.hypotheses;
+  j["converged"] = m.converged;
+  j["seed"] = o.config.seed;
+
+  std::string text;
+  if (o.json || !o.output.empty()) {
+    text = j.dump(2) + "\n";
+  } else {
+    text = fmt::format(
+        "axis point     {:.9g} {:.9g} {:.9g}\naxis direction {:.9g} {:.9g} {:.9g}\nradius         {:.9g}\n"
+        "inliers        {} of {} (threshold {:.4g}, rms {:.4g})\ntilt from z    {:.4f} deg, offset {:.6g}\n",
+        m.axis.point.x(), m.axis.point.y(), m.axis.point.z(), m.axis.direction.x(), m.axis.direction.y(),
+        m.axis.direction.z(), m.radius, m.inliers, kept.size(), m.threshold, m.rms, fitting::tiltFromZDegrees(m.axis),
+        fitting::offsetFromZ(m.axis));
+  }
+  if (o.output.empty()) {
+    std::cout << text;
+  } else {
+    io::AtomicFile file(o.output);
+    file.stream() << text;
+    file.commit();
+  }
+}
+
+}  // namespace spacecurve::tools
