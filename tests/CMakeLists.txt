@@ -24,6 +24,8 @@ spacecurve_test(test_filters
   filters/test_merge_duplicates.cpp
   filters/test_duplicate_merge.cpp
   filters/test_radial_outlier_rule.cpp)
+spacecurve_test(test_fitting
+  fitting/test_cylinder_fit.cpp)
 spacecurve_test(test_curves
   curves/test_spline_fitting.cpp
   curves/test_angle_ordering.cpp

@@ -139,6 +139,35 @@ Points3 estimateNormals(const Points3& points, const std::vector<std::size_t>& s
   return normals;
 }
 
+// Coarse-to-fine search over axis directions. A grid direction is up to ~0.7 spacing off the true axis,
+// which smears the projected circle by up to half the extent times that angle: each stage scores with
+// the threshold widened by that much (the same for every direction, so MSAC scores compare), and the
+// best coarse directions are searched again on a finer grid around them.
+std::vector<Candidate> searchAxisDirections(const Points3& points, const std::vector<std::size_t>& scoring,
+                                            const Shape& shape, bool planar, detail::HypothesisLimits limits,
+                                            const CylinderFitConfig& config, std::size_t& hypotheses) {
+  const double base = limits.threshold;
+  if (planar) {  // on one plane: only a circle in it, with the axis along the plane normal, holds them
+    return detail::searchDirections(points, scoring, {shape.axes.col(2)}, 0.0, limits, 1, hypotheses);
+  }
+  const Eigen::Vector3d centre = config.axis_prior ? *config.axis_prior : Eigen::Vector3d::UnitZ();
+  const double cap = config.axis_prior ? config.axis_prior_max_angle_deg * M_PI / 180.0 : M_PI / 2;
+  double spacing = 0.0;
+  const auto coarse = detail::directionGrid(centre, cap, config.directions, spacing);
+  limits.threshold = base + 0.5 * shape.diagonal * std::sin(0.7 * spacing);
+  const auto rough = detail::searchDirections(points, scoring, coarse, 3.0 * spacing, limits, 12, hypotheses);
+  std::vector<Candidate> fine;
+  for (const Candidate& c : rough) {
+    double fine_spacing = 0.0;
+    const auto around = detail::directionGrid(c.cylinder.axis.direction, 1.5 * spacing, 200, fine_spacing);
+    detail::HypothesisLimits fine_limits = limits;
+    fine_limits.threshold = base + 0.5 * shape.diagonal * std::sin(0.7 * fine_spacing);
+    const auto best = detail::searchDirections(points, scoring, around, 0.0, fine_limits, 1, hypotheses);
+    fine.insert(fine.end(), best.begin(), best.end());
+  }
+  return fine;
+}
+
 }  // namespace
 
 void CylinderFitConfig::validate() const {
@@ -196,16 +225,7 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
     candidates = detail::pairsWithNormals(points, scoring, sample_normals, config.max_normal_angle_deg * M_PI / 180.0,
                                           limits, 4, result.hypotheses);
   } else {
-    double spacing = 0.0;
-    std::vector<Eigen::Vector3d> directions;
-    if (planar) {  // on one plane: only a circle in it, axis along the plane normal, can hold them
-      directions = {shape.axes.col(2)};
-    } else {
-      const Eigen::Vector3d centre = config.axis_prior ? *config.axis_prior : Eigen::Vector3d::UnitZ();
-      const double cap = config.axis_prior ? config.axis_prior_max_angle_deg * M_PI / 180.0 : M_PI / 2;
-      directions = detail::directionGrid(centre, cap, config.directions, spacing);
-    }
-    candidates = detail::searchDirections(points, scoring, directions, 0.7 * spacing, limits, 4, result.hypotheses);
+    candidates = searchAxisDirections(points, scoring, shape, planar, limits, config, result.hypotheses);
   }
   result.used_normals = use_normals;
   if (candidates.empty())
@@ -260,7 +280,9 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
   model.rms = inliers.empty() ? 0.0 : std::sqrt(sse / static_cast<double>(inliers.size()));
   result.inliers = std::move(inliers);
 
-  const auto needed = std::max<std::size_t>(kMinPoints, static_cast<std::size_t>(std::ceil(config.min_inlier_fraction * n)));
+  // Points on one plane must mostly lie on the circle: a few grid points on some circle prove nothing.
+  const double fraction = planar ? std::max(0.5, config.min_inlier_fraction) : config.min_inlier_fraction;
+  const auto needed = std::max<std::size_t>(kMinPoints, static_cast<std::size_t>(std::ceil(fraction * n)));
   if (model.inliers < needed) {
     if (planar)
       throw DegenerateError("the points lie on one plane but on no circle (best circle holds " +

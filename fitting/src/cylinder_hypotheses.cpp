@@ -96,7 +96,7 @@ std::vector<Eigen::Vector3d> directionGrid(const Eigen::Vector3d& centre, double
 }
 
 std::vector<Candidate> searchDirections(const Points3& points, const std::vector<std::size_t>& sample,
-                                        const std::vector<Eigen::Vector3d>& directions, double angular_error,
+                                        const std::vector<Eigen::Vector3d>& directions, double min_separation,
                                         const HypothesisLimits& limits, std::size_t keep,
                                         std::size_t& hypotheses) {
   std::vector<Candidate> best(directions.size());
@@ -106,16 +106,8 @@ std::vector<Candidate> searchDirections(const Points3& points, const std::vector
     const Eigen::Vector3d d = directions[di].normalized();
     const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
     std::vector<Eigen::Vector2d> q(m);
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (std::size_t k = 0; k < m; ++k) {
-      const Eigen::Vector3d& p = points[sample[k]];
-      q[k] = Eigen::Vector2d(p.dot(e1), p.dot(e2));
-      lo = std::min(lo, p.dot(d));
-      hi = std::max(hi, p.dot(d));
-    }
-    // A grid direction is up to `angular_error` off the true axis: points smear by up to half the extent
-    // times that angle, so the threshold is widened by it for this coarse stage.
-    const double threshold = limits.threshold + 0.5 * (hi - lo) * std::sin(angular_error);
+    for (std::size_t k = 0; k < m; ++k) q[k] = Eigen::Vector2d(points[sample[k]].dot(e1), points[sample[k]].dot(e2));
+    const double threshold = limits.threshold;
     SplitMix64 rng(limits.seed ^ (0x9E3779B97F4A7C15ull * (di + 1)));
     Candidate& out = best[di];
     out.score = std::numeric_limits<double>::infinity();
@@ -141,10 +133,7 @@ std::vector<Candidate> searchDirections(const Points3& points, const std::vector
     }
   });
   for (const std::size_t t : tried) hypotheses += t;
-  // Directions compete on a common footing: the smear-widened thresholds differ, so normalise by them.
-  for (auto& c : best)
-    if (std::isfinite(c.score)) c.score /= c.threshold * c.threshold;
-  return keepDistinct(std::move(best), keep, 3.0 * angular_error);
+  return keepDistinct(std::move(best), keep, min_separation);
 }
 
 std::vector<Candidate> pairsWithNormals(const Points3& points, const std::vector<std::size_t>& sample,

@@ -30,10 +30,11 @@ struct HypothesisLimits {
 std::vector<Eigen::Vector3d> directionGrid(const Eigen::Vector3d& centre, double max_angle_rad, int count,
                                            double& spacing);
 
-/// For each direction, the best circle of the projected `sample` points (threshold widened by the
-/// smear `0.5 * extent * angular_error`); the best few distinct directions, best first.
+/// For each direction, the best circle of the projected `sample` points by MSAC at `limits.threshold`
+/// (the caller widens it for how far a grid direction may be off); the best few distinct directions,
+/// at least `min_separation` apart, best first.
 std::vector<Candidate> searchDirections(const Points3& points, const std::vector<std::size_t>& sample,
-                                        const std::vector<Eigen::Vector3d>& directions, double angular_error,
+                                        const std::vector<Eigen::Vector3d>& directions, double min_separation,
                                         const HypothesisLimits& limits, std::size_t keep,
                                         std::size_t& hypotheses);
 
