@@ -50,6 +50,7 @@ add_library(spacecurve
   fitting/src/cylinder_hypotheses.cpp
   fitting/src/cylinder_refinement.cpp
   fitting/src/plane_removal.cpp
+  fitting/src/fitting_instantiate.cpp
   curves/src/cubic_spline3.cpp
   curves/src/angle_ordering.cpp
   curves/src/curve_sampler.cpp

@@ -25,7 +25,11 @@ spacecurve_test(test_filters
   filters/test_duplicate_merge.cpp
   filters/test_radial_outlier_rule.cpp)
 spacecurve_test(test_fitting
-  fitting/test_cylinder_fit.cpp)
+  fitting/test_cylinder_fit.cpp
+  fitting/test_cylinder_segmentation.cpp
+  fitting/test_mug_scene.cpp)
+find_package(PCL 1.12 REQUIRED COMPONENTS segmentation)
+target_link_libraries(test_fitting PRIVATE ${PCL_SEGMENTATION_LIBRARIES})
 spacecurve_test(test_curves
   curves/test_spline_fitting.cpp
   curves/test_angle_ordering.cpp
@@ -36,7 +40,8 @@ spacecurve_test(test_poses
   poses/test_pose_estimation.cpp)
 spacecurve_test(test_planner
   planner/test_paper_method.cpp
-  planner/test_seed_table1.cpp)
+  planner/test_seed_table1.cpp
+  planner/test_robust_method.cpp)
 spacecurve_test(test_cli
   cli/test_cli.cpp)
 add_dependencies(test_cli spacecurve_cli)

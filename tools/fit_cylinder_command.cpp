@@ -20,27 +20,9 @@ std::vector<std::string> splitCommas(const std::string& text) {
   for (std::string item; std::getline(in, item, ',');) out.push_back(item);
   return out;
 }
-
 nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
-
-Eigen::Vector3d parseVector(const std::string& text, const std::string& what) {
-  const auto parts = splitCommas(text);
-  Eigen::Vector3d v;
-  try {
-    if (parts.size() != 3) throw std::invalid_argument("count");
-    for (int k = 0; k < 3; ++k) {
-      std::size_t used = 0;
-      v[k] = std::stod(parts[static_cast<std::size_t>(k)], &used);
-      if (used != parts[static_cast<std::size_t>(k)].size()) throw std::invalid_argument("trailing");
-    }
-  } catch (const std::exception&) {
-    throw ConfigError(what + " '" + text + "': expected three numbers x,y,z");
-  }
-  if (!v.allFinite()) throw ConfigError(what + " '" + text + "': expected finite numbers");
-  return v;
-}
 
 CLI::App* addFitCylinderCommand(CLI::App& app, FitCylinderOptions& o) {
   CLI::App* cmd = app.add_subcommand("fit-cylinder", "Recover a cylinder (axis, radius) with RANSAC + least squares");
@@ -52,20 +34,7 @@ CLI::App* addFitCylinderCommand(CLI::App& app, FitCylinderOptions& o) {
   cmd->add_option("input", o.input, "Points: .csv .txt .tsv .xyz .pcd .ply")->required();
   cmd->add_flag("--json", o.json, "Print the model as one JSON object");
   cmd->add_option("-o,--output", o.output, "Write the JSON to this file instead of standard output");
-  cmd->add_option("--threshold", o.config.distance_threshold, "Inlier distance; 0 = automatic (5 robust sigmas)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->add_option("--radius-min", o.config.radius_min, "Smallest radius accepted")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--radius-max", o.config.radius_max, "Largest radius accepted; 0 = bounding-box diagonal")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--axis-prior", o.axis_prior, "Expected axis direction x,y,z");
-  cmd->add_option("--max-angle", o.config.axis_prior_max_angle_deg, "Largest angle from --axis-prior, degrees")
-      ->check(CLI::Range(0.001, 90.0))->capture_default_str();
-  cmd->add_option("--max-iterations", o.config.max_iterations, "Hypotheses per direction (or pairs with normals)")
-      ->check(CLI::Range(1, 1000000))->capture_default_str();
-  cmd->add_option("--seed", o.config.seed, "Random seed")->capture_default_str();
-  cmd->add_option("--threads", o.config.num_threads, "OpenMP threads; 0 = all")->check(CLI::Range(0, 1024));
-  cmd->add_option("--min-inliers", o.config.min_inlier_fraction, "Smallest inlier fraction of a cylinder")
-      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+  addCylinderOptions(cmd, o.cylinder);
   cmd->add_option("--remove-planes", o.planes.max_planes,
                   "Remove up to N dominant planes (a table) first; each must hold 20% of the points")
       ->check(CLI::Range(0, 10))->capture_default_str();
@@ -76,20 +45,20 @@ CLI::App* addFitCylinderCommand(CLI::App& app, FitCylinderOptions& o) {
 }
 
 void runFitCylinder(FitCylinderOptions& o) {
-  if (!o.axis_prior.empty()) o.config.axis_prior = parseVector(o.axis_prior, "--axis-prior");
-  o.config.validate();
+  finishCylinderOptions(o.cylinder);
+  const fitting::CylinderFitConfig& config = o.cylinder.config;
   if (!o.output.empty()) io::checkOutputPath(o.output, {o.input});
   io::ReadOptions read_options;
   if (!o.columns.empty()) read_options.columns = splitCommas(o.columns);
   const io::PointSet input = io::readPoints(o.input, read_options);
 
-  o.planes.seed = o.config.seed;
-  o.planes.num_threads = o.config.num_threads;
+  o.planes.seed = config.seed;
+  o.planes.num_threads = config.num_threads;
   const fitting::PlaneRemovalResult planes = fitting::removeDominantPlanes(input.points, o.planes);
   Points3 kept;
   kept.reserve(planes.kept.size());
   for (const std::size_t i : planes.kept) kept.push_back(input.points[i]);
-  const fitting::CylinderFitResult fit = fitting::fitCylinder(kept, nullptr, o.config);
+  const fitting::CylinderFitResult fit = fitting::fitCylinder(kept, nullptr, config);
   const fitting::CylinderModel& m = fit.model;
 
   nlohmann::ordered_json j;
@@ -107,10 +76,11 @@ void runFitCylinder(FitCylinderOptions& o) {
     j["planes_removed"].push_back({{"normal", vec(p.normal)}, {"offset", p.offset}, {"inliers", p.inliers}});
   j["tilt_from_z_deg"] = fitting::tiltFromZDegrees(m.axis);
   j["offset_from_z"] = fitting::offsetFromZ(m.axis);
+  j["offset_from_z_at_xoy"] = fitting::offsetFromZAtXoy(m.axis);
   j["iterations"] = m.iterations;
   j["hypotheses"] = fit.hypotheses;
   j["converged"] = m.converged;
-  j["seed"] = o.config.seed;
+  j["seed"] = config.seed;
 
   std::string text;
   if (o.json || !o.output.empty()) {

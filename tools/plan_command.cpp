@@ -31,27 +31,30 @@ std::vector<std::string> splitList(const std::string& text) {
 CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   CLI::App* cmd = app.add_subcommand("plan", "Plan tool poses T = [k m b p] along the curve through target points");
   cmd->footer(
-      "Example:\n"
+      "Examples:\n"
+      "  spacecurve plan samples/seed_table1.tsv -o poses.csv --report report.json\n"
       "  spacecurve plan samples/seed_table1.tsv --method paper -o poses.csv --report report.json\n"
       "Output columns: index,segment,u,s,x,y,z,kx,ky,kz,mx,my,mz,bx,by,bz,qw,qx,qy,qz");
   cmd->add_option("input", o.input, "Target points: .csv .txt .tsv .xyz .pcd .ply")->required();
   cmd->add_option("-o,--output", o.output, "Pose CSV to write (default: standard output)");
   cmd->add_option("--report", o.report, "JSON report of what each stage did");
-  cmd->add_option("--method", o.method, "paper: the seed paper's method (z axis, eq. 1-5)")
-      ->check(CLI::IsMember({"paper"}));
+  cmd->add_option("--method", o.method,
+                  "robust: recover the cylinder axis; paper: the seed paper's method (z axis, eq. 1-5)")
+      ->check(CLI::IsMember({"robust", "paper"}))->capture_default_str();
   cmd->add_option("--subdivisions", o.config.subdivisions, "Equal parameter steps between targets")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--closed", o.closed, "Whether the curve closes: auto, yes, no")
-      ->check(CLI::IsMember({"auto", "yes", "no"}));
+      ->check(CLI::IsMember({"auto", "yes", "no"}))->capture_default_str();
   cmd->add_option("--parameterization", o.parameterization, "Spline parameter: centripetal, chord, uniform")
-      ->check(CLI::IsMember({"centripetal", "chord", "uniform"}));
+      ->check(CLI::IsMember({"centripetal", "chord", "uniform"}))->capture_default_str();
   cmd->add_option("--merge-radius", o.config.duplicates.radius,
                   "Merge points closer than this (input units); 0 = 0.2 x target spacing")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--outlier-sigmas", o.config.outliers.max_sigmas,
-                  "Radial outlier cut in robust sigmas (1.4826 MAD)")
-      ->check(CLI::PositiveNumber);
+                  "--method paper: radial outlier cut in robust sigmas (1.4826 MAD)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--columns", o.columns, "Text fields of x,y,z: names (nx,ny,nz) or 0-based indices (3,4,5)");
+  addCylinderOptions(cmd, o.cylinder);
   return cmd;
 }
 
@@ -59,6 +62,8 @@ void runPlan(PlanOptions& o) {
   o.config.method = planner::parseMethod(o.method);
   o.config.closure = curves::parseClosure(o.closed);
   o.config.parameterization = fitting::parseParameterization(o.parameterization);
+  finishCylinderOptions(o.cylinder);
+  o.config.cylinder = o.cylinder.config;
   o.config.validate();
   // Check every output before any work, so that a bad path costs nothing and leaves nothing.
   if (!o.output.empty()) io::checkOutputPath(o.output, {o.input});

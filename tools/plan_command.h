@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cylinder_options.h"
 #include "spacecurve/planner/planner.h"
 
 namespace spacecurve::tools {
@@ -14,10 +15,11 @@ struct PlanOptions {
   std::string output;  ///< empty: the CSV goes to standard output
   std::string report;
   std::string columns;
-  std::string method = "paper";
+  std::string method = "robust";
   std::string closed = "auto";
   std::string parameterization = "centripetal";
   planner::PlannerConfig config;
+  CylinderOptions cylinder;
 };
 
 /// Registers the subcommand; `options` must outlive the app.

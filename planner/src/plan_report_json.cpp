@@ -16,18 +16,41 @@ std::string reportToJson(const PlanReport& r) {
   j["groups"] = r.groups;
   j["nan_dropped"] = r.nan_dropped;
   nlohmann::ordered_json outliers;
-  outliers["rule"] = "|radius - median| > max_sigmas * 1.4826 * MAD, radius about the axis";
-  outliers["axis_point"] = vec(r.outlier_rule.axis.point);
-  outliers["axis_direction"] = vec(r.outlier_rule.axis.direction);
-  outliers["max_sigmas"] = r.outlier_rule.max_sigmas;
-  outliers["median_radius"] = r.median_radius;
-  outliers["sigma"] = r.radius_sigma;
+  if (r.method == Method::kPaper) {
+    outliers["rule"] = "|radius - median| > max_sigmas * 1.4826 * MAD, radius about the axis";
+    outliers["axis_point"] = vec(r.outlier_rule.axis.point);
+    outliers["axis_direction"] = vec(r.outlier_rule.axis.direction);
+    outliers["max_sigmas"] = r.outlier_rule.max_sigmas;
+    outliers["median_radius"] = r.median_radius;
+    outliers["sigma"] = r.radius_sigma;
+  } else {
+    outliers["rule"] = "|distance to the recovered cylinder| > threshold";
+  }
   outliers["threshold"] = r.outlier_threshold;
   outliers["removed"] = r.outliers.size();
   outliers["points"] = nlohmann::ordered_json::array();
   for (const auto& o : r.outliers)
-    outliers["points"].push_back(
-        {{"index", o.index}, {"point", vec(o.point)}, {"radius", o.radius}, {"sigmas", o.sigmas}});
+    outliers["points"].push_back({{"index", o.index},
+                                  {"point", vec(o.point)},
+                                  {r.method == Method::kPaper ? "radius" : "distance",
+                                   r.method == Method::kPaper ? o.deviation + r.median_radius : o.deviation},
+                                  {"sigmas", o.sigmas}});
+  if (r.cylinder) {
+    const fitting::CylinderModel& c = *r.cylinder;
+    nlohmann::ordered_json cyl;
+    cyl["axis_point"] = vec(c.axis.point);
+    cyl["axis_direction"] = vec(c.axis.direction);
+    cyl["radius"] = c.radius;
+    cyl["inliers"] = c.inliers;
+    cyl["rms"] = c.rms;
+    cyl["threshold"] = c.threshold;
+    cyl["tilt_from_z_deg"] = fitting::tiltFromZDegrees(c.axis);
+    cyl["offset_from_z"] = fitting::offsetFromZ(c.axis);
+    cyl["offset_from_z_at_xoy"] = fitting::offsetFromZAtXoy(c.axis);
+    cyl["hypotheses"] = r.cylinder_hypotheses;
+    cyl["converged"] = c.converged;
+    j["cylinder"] = cyl;
+  }
   j["outliers"] = outliers;
   nlohmann::ordered_json duplicates;
   duplicates["radius"] = r.merge_radius;
@@ -47,6 +70,10 @@ std::string reportToJson(const PlanReport& r) {
   j["tangent"] = r.tangent;
   j["normal"] = r.normal;
   j["max_tangent_correction_deg"] = r.max_tangent_correction_deg;
+  if (r.method == Method::kRobust) {
+    j["normal_vs_eq3_max_deg"] = r.max_normal_difference_deg;
+    j["normal_vs_eq3_median_deg"] = r.median_normal_difference_deg;
+  }
   return j.dump(2) + "\n";
 }
 

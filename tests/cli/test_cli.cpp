@@ -1,6 +1,7 @@
 // The command line as a user meets it: exit codes, one-line errors, nothing half-written, inputs untouched.
 #include <sys/wait.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -84,7 +85,17 @@ const std::vector<BadInput>& badInputs() {
       {"Inf", "1,2,3\n1,2,Inf\n", "in.csv -o out.csv --report r.json", 3, "in.csv:2:5: 'Inf' is not finite"},
       {"binary garbage", garbage(), "in.csv -o out.csv --report r.json", 3, "binary data in a text file"},
       {"fewer than 4 targets", "10,0,0\n10.001,0,0\n0,10,0\n-10,0,0\n-10,0.001,0\n",
-       "in.csv -o out.csv --report r.json", 4, "fewer than 4 distinct targets"},
+       "in.csv --method paper -o out.csv --report r.json", 4, "fewer than 4 distinct targets"},
+      {"robust: fewer than 6 points", "10,0,0\n0,10,0\n-10,0,0\n0,-10,0\n7,7,1\n", "in.csv -o out.csv", 4,
+       "a cylinder needs at least 6 points, got 5"},
+      {"fit-cylinder: collinear", "0,0,0\n1,1,1\n2,2,2\n3,3,3\n4,4,4\n5,5,5\n6,6,6\n", "<fit> in.csv --json", 7,
+       "collinear"},
+      {"fit-cylinder: flat, no circle", "0,0,0\n1,0,0\n2,0,0\n0,1,0\n1,1,0\n2,1,0\n0,2,0\n1,2,0\n2,2,0\n5,5,0\n",
+       "<fit> in.csv -o fit.json", 7, "on one plane but on no circle"},
+      {"fit-cylinder: radius range excludes all", "", "<fit> in.csv --radius-min 500 --radius-max 600 -o fit.json", 8,
+       "no cylinder found"},
+      {"fit-cylinder: radius-max below radius-min", "1,0,0\n", "<fit> in.csv --radius-min 5 --radius-max 1", 2,
+       "below radius-min"},
       {"output folder missing", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o nope/out.csv", 5,
        "folder 'nope' does not exist"},
       {"report folder missing", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --report nope/r.json", 5,
@@ -103,15 +114,20 @@ TEST_F(Cli, BadInputGivesOneLineANonZeroExitAndLeavesNothing) {
     SCOPED_TRACE(c.name);
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const std::string file = c.args.rfind("in.dat", 0) == 0 ? "in.dat" : "in.csv";
-    if (c.content == "<dir>") {
+    const std::string file = c.args.find("in.dat") != std::string::npos ? "in.dat" : "in.csv";
+    if (std::string(c.name) == "fit-cylinder: radius range excludes all") {
+      std::ofstream wave(dir_ / file);  // a good cylinder of radius 45 that the limits exclude
+      for (int i = 0; i < 60; ++i)
+        wave << 45 * std::cos(i * 0.1047) << "," << 45 * std::sin(i * 0.1047) << "," << 20 * std::sin(3 * i * 0.1047) << "\n";
+    } else if (c.content == "<dir>") {
       fs::create_directories(dir_ / file);
     } else if (c.content != "<missing>") {
       std::ofstream(dir_ / file, std::ios::binary) << c.content;
     }
     const auto before = entries(dir_);
     const std::string content_before = fs::is_regular_file(dir_ / file) ? readFile(dir_ / file) : "";
-    const CliRun run = runCli(dir_, "plan " + c.args);
+    const bool fit = c.args.rfind("<fit> ", 0) == 0;
+    const CliRun run = runCli(dir_, fit ? "fit-cylinder " + c.args.substr(6) : "plan " + c.args);
     EXPECT_EQ(run.exit_code, c.exit_code) << run.err;
     EXPECT_NE(run.err.find(c.message), std::string::npos) << run.err;
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
@@ -137,9 +153,18 @@ TEST_F(Cli, PlansTheSampleAndSaysWhereTheOutputsWent) {
   EXPECT_EQ(entries(dir_), (std::set<std::string>{"poses.csv", "report.json"}));
   EXPECT_EQ(readFile(sample), before);
   // Without -o the poses go to standard output, the same bytes.
-  const CliRun to_stdout = runCli(dir_, "plan '" + sample + "'");
+  const CliRun to_stdout = runCli(dir_, "plan '" + sample + "' --method paper");
   ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
   EXPECT_EQ(to_stdout.out, csv);
+}
+
+TEST_F(Cli, FitCylinderPrintsTheDesignJson) {
+  const std::string sample = std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv";
+  const CliRun run = runCli(dir_, "fit-cylinder '" + sample + "' --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* key : {"\"axis_point\"", "\"axis_direction\"", "\"radius\"", "\"inliers\": 61", "\"rms\""})
+    EXPECT_NE(run.out.find(key), std::string::npos) << key << "\n" << run.out;
+  EXPECT_EQ(run.out.front(), '{');
 }
 
 TEST_F(Cli, HelpHasAnExample) {

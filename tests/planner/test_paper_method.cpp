@@ -9,6 +9,12 @@
 namespace spacecurve::planner {
 namespace {
 
+PlannerConfig paper() {
+  PlannerConfig config;
+  config.method = Method::kPaper;
+  return config;
+}
+
 io::PointSet shuffledSet(const std::vector<test::TruePoint>& truth, unsigned seed) {
   io::PointSet set;
   for (const auto& t : truth) set.points.push_back(t.p);
@@ -45,7 +51,7 @@ void expectTargetsAndAnalyticNormals(const PlanResult& result, const std::vector
 
 TEST(PaperMethod, ClosedWaveAboutZ) {
   const auto truth = test::closedWave(45.0, -40.0, 12.0, 3, 60);
-  const PlanResult result = plan(shuffledSet(truth, 3));
+  const PlanResult result = plan(shuffledSet(truth, 3), paper());
   EXPECT_TRUE(result.report.closed);
   EXPECT_EQ(result.report.targets, 60u);
   EXPECT_EQ(result.report.duplicates_merged, 0u);
@@ -63,7 +69,7 @@ TEST(PaperMethod, ClosedWaveAboutZ) {
 
 TEST(PaperMethod, OpenHelixAboutZ) {
   const auto truth = test::helix(30.0, 5.0, -2.0, 3.0, 40);  // 5 rad: open
-  const PlanResult result = plan(shuffledSet(truth, 8));
+  const PlanResult result = plan(shuffledSet(truth, 8), paper());
   EXPECT_FALSE(result.report.closed);
   ASSERT_EQ(result.poses.size(), 39u * 10 + 1);
   expectFramesAndEq3(result);
@@ -78,7 +84,7 @@ TEST(PaperMethod, OpenHelixAboutZ) {
 
 TEST(PaperMethod, SubdivisionsAndClosureAreHonoured) {
   const auto truth = test::closedWave(45.0, 0.0, 5.0, 2, 20);
-  PlannerConfig config;
+  PlannerConfig config = paper();
   config.subdivisions = 4;
   config.closure = curves::Closure::kOpen;
   const PlanResult result = plan(shuffledSet(truth, 1), config);
@@ -92,7 +98,7 @@ TEST(PaperMethod, FewerThanFourDistinctTargetsIsADataError) {
   io::PointSet set;
   set.points = {{10, 0, 0}, {10.01, 0, 0}, {0, 10, 0}, {-10, 0, 1}, {-10, 0.01, 1}};
   set.group.assign(set.points.size(), 0);
-  PlannerConfig config;
+  PlannerConfig config = paper();
   config.duplicates.radius = 0.1;
   try {
     plan(set, config);

@@ -9,6 +9,7 @@
 
 #include "spacecurve/io/point_reader.h"
 #include "spacecurve/io/pose_csv.h"
+#include "spacecurve/fitting/cylinder_model.h"
 #include "spacecurve/planner/planner.h"
 
 namespace spacecurve::planner {
@@ -28,23 +29,27 @@ std::vector<std::vector<double>> parseCsv(std::istream& in, std::string& header)
   return rows;
 }
 
-class SeedTable1 : public ::testing::Test {
+// Both methods on Table 1; golden files samples/expected/seed_table1_<method>.{csv,report.json}.
+class SeedTable1 : public ::testing::TestWithParam<Method> {
  protected:
-  static void SetUpTestSuite() {
-    input_ = new io::PointSet(io::readPoints(kSamples + "/seed_table1.tsv"));
-    result_ = new PlanResult(plan(*input_));
+  void SetUp() override {
+    input = io::readPoints(kSamples + "/seed_table1.tsv");
+    PlannerConfig config;
+    config.method = GetParam();
+    result = plan(input, config);
+    result_ = &result;
+    input_ = &input;
   }
-  static void TearDownTestSuite() {
-    delete result_;
-    delete input_;
+  std::string golden(const std::string& ext) const {
+    return kSamples + "/expected/seed_table1_" + toString(GetParam()) + ext;
   }
-  static io::PointSet* input_;
-  static PlanResult* result_;
+  io::PointSet input;
+  PlanResult result;
+  const PlanResult* result_ = nullptr;
+  const io::PointSet* input_ = nullptr;
 };
-io::PointSet* SeedTable1::input_ = nullptr;
-PlanResult* SeedTable1::result_ = nullptr;
 
-TEST_F(SeedTable1, CleansExactlyTheNineOverlapPairsAndTheOneOutlier) {
+TEST_P(SeedTable1, CleansExactlyTheNineOverlapPairsAndTheOneOutlier) {
   const PlanReport& r = result_->report;
   EXPECT_EQ(r.points_read, 62u);
   ASSERT_EQ(r.outliers.size(), 1u);
@@ -67,17 +72,36 @@ TEST_F(SeedTable1, CleansExactlyTheNineOverlapPairsAndTheOneOutlier) {
   EXPECT_EQ(result_->poses.size(), 520u);
 }
 
-TEST_F(SeedTable1, FramesAreRotationsWithTheZAxisNormal) {
+TEST_P(SeedTable1, FramesAreRotationsWithTheMethodsNormal) {
   for (const auto& pose : result_->poses) {
     const Eigen::Matrix3d r = pose.world_T_tool.linear();
     ASSERT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-9);
     ASSERT_NEAR(r.determinant(), 1.0, 1e-9);
     const Eigen::Vector3d q = pose.position();
-    ASSERT_LT((pose.b() - Eigen::Vector3d(q.x(), q.y(), 0).normalized()).norm(), 1e-9);
+    if (GetParam() == Method::kPaper) {  // eq. (3)
+      ASSERT_LT((pose.b() - Eigen::Vector3d(q.x(), q.y(), 0).normalized()).norm(), 1e-9);
+    } else {  // radial from the reported axis, pointing away from it
+      const Axis& axis = result_->report.cylinder->axis;
+      const Eigen::Vector3d v = q - axis.point;
+      ASSERT_LT((pose.b() - (v - v.dot(axis.direction) * axis.direction).normalized()).norm(), 1e-9);
+    }
   }
 }
 
-TEST_F(SeedTable1, RowsAtUZeroPassThroughTheMergedTargets) {
+TEST(SeedTable1Robust, RecoversTheTiltedOffsetAxis) {
+  const PlanResult robust = plan(io::readPoints(kSamples + "/seed_table1.tsv"));  // the default: kRobust
+  const PlanReport& r = robust.report;
+  ASSERT_TRUE(r.cylinder.has_value());
+  EXPECT_LE(r.cylinder->rms, 0.25);
+  EXPECT_EQ(r.cylinder->inliers, 61u);
+  // The description of Table 1: tilted about 1.5 degrees, offset about 2 mm from z.
+  EXPECT_NEAR(fitting::tiltFromZDegrees(r.cylinder->axis), 1.5, 0.3);
+  EXPECT_NEAR(fitting::offsetFromZAtXoy(r.cylinder->axis), 2.0, 0.5);
+  EXPECT_GT(r.max_normal_difference_deg, 1.0);  // eq. (3) is off by that much here
+  EXPECT_GE(r.max_normal_difference_deg, r.median_normal_difference_deg);
+}
+
+TEST_P(SeedTable1, RowsAtUZeroPassThroughTheMergedTargets) {
   // Expected targets, from the raw points: pairs closer than 0.4 mm by their midpoint, the outlier out.
   const Points3& p = input_->points;
   Points3 expected;
@@ -106,8 +130,8 @@ TEST_F(SeedTable1, RowsAtUZeroPassThroughTheMergedTargets) {
   EXPECT_EQ(std::count(hit.begin(), hit.end(), true), 52);
 }
 
-TEST_F(SeedTable1, MatchesTheGoldenPosesNumberByNumber) {
-  std::ifstream golden_file(kSamples + "/expected/seed_table1_paper.csv");
+TEST_P(SeedTable1, MatchesTheGoldenPosesNumberByNumber) {
+  std::ifstream golden_file(golden(".csv"));
   ASSERT_TRUE(golden_file) << "missing golden file";
   std::string golden_header, header;
   const auto golden = parseCsv(golden_file, golden_header);
@@ -140,11 +164,14 @@ void expectJsonNear(const nlohmann::json& a, const nlohmann::json& b, const std:
   }
 }
 
-TEST_F(SeedTable1, MatchesTheGoldenReport) {
-  std::ifstream golden_file(kSamples + "/expected/seed_table1_paper.report.json");
+TEST_P(SeedTable1, MatchesTheGoldenReport) {
+  std::ifstream golden_file(golden(".report.json"));
   ASSERT_TRUE(golden_file) << "missing golden file";
   expectJsonNear(nlohmann::json::parse(reportToJson(result_->report)), nlohmann::json::parse(golden_file), "");
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, SeedTable1, ::testing::Values(Method::kPaper, Method::kRobust),
+                         [](const auto& param_info) { return std::string(toString(param_info.param)); });
 
 }  // namespace
 }  // namespace spacecurve::planner

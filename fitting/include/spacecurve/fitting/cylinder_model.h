@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "spacecurve/common/types.h"
 
@@ -33,5 +34,13 @@ inline double tiltFromZDegrees(const Axis& axis) {
 
 /// Distance from the z axis to `axis.point` (the axis point nearest the inliers), in the input's units.
 inline double offsetFromZ(const Axis& axis) { return axis.point.head<2>().norm(); }
+
+/// Distance from the origin to where the axis crosses the XOY plane (z = 0), the plane eq. (3) projects
+/// onto; infinite for an axis parallel to that plane.
+inline double offsetFromZAtXoy(const Axis& axis) {
+  const Eigen::Vector3d d = axis.direction.normalized();
+  if (std::abs(d.z()) < 1e-12) return std::numeric_limits<double>::infinity();
+  return (axis.point - (axis.point.z() / d.z()) * d).head<2>().norm();
+}
 
 }  // namespace spacecurve::fitting

@@ -3,6 +3,7 @@
 /// \brief The whole pipeline, from read points to poses, composed from the stages' own functions.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,21 +11,23 @@
 #include "spacecurve/curves/angle_ordering.h"
 #include "spacecurve/filters/merge_duplicates.h"
 #include "spacecurve/filters/radial_outlier_rule.h"
+#include "spacecurve/fitting/cylinder_fit.h"
 #include "spacecurve/fitting/spline_fitting.h"
 #include "spacecurve/io/point_set.h"
 #include "spacecurve/poses/pose.h"
 
 namespace spacecurve::planner {
 
-/// The method: only the paper's for now (the axis-recovering method is the next issue's).
-enum class Method { kPaper };
+/// The method. `kRobust` (default) recovers the cylinder's axis; `kPaper` assumes it is the z axis.
+enum class Method { kRobust, kPaper };
 Method parseMethod(const std::string& name);
 const char* toString(Method m);
 
 /// \brief Every option of a plan, with the paper's values as defaults.
 struct PlannerConfig {
-  Method method = Method::kPaper;
-  filters::RadialOutlierConfig outliers;   ///< about z for the paper's method
+  Method method = Method::kRobust;
+  fitting::CylinderFitConfig cylinder;     ///< kRobust: the axis recovery; its inliers are the targets
+  filters::RadialOutlierConfig outliers;   ///< kPaper: radial outlier rule about z
   filters::DuplicateMergeConfig duplicates;
   curves::Closure closure = curves::Closure::kAuto;
   double max_closing_gap = 3.0;            ///< see curves::AngleOrderingConfig
@@ -40,8 +43,8 @@ struct PlannerConfig {
 struct RemovedOutlier {
   std::size_t index;  ///< in the input
   Eigen::Vector3d point;
-  double radius;      ///< distance to the axis
-  double sigmas;      ///< |radius - median| / robust sigma
+  double deviation;   ///< kPaper: radius about z minus the median; kRobust: signed distance to the surface
+  double sigmas;      ///< |deviation| / robust sigma
 };
 
 /// \brief What each stage did.
@@ -49,8 +52,13 @@ struct PlanReport {
   std::string input;
   Method method = Method::kPaper;
   std::size_t points_read = 0, groups = 1, nan_dropped = 0;
-  filters::RadialOutlierConfig outlier_rule;
-  double median_radius = 0.0, radius_sigma = 0.0, outlier_threshold = 0.0;
+  filters::RadialOutlierConfig outlier_rule;          ///< kPaper
+  double median_radius = 0.0, radius_sigma = 0.0;     ///< kPaper
+  double outlier_threshold = 0.0;                     ///< largest deviation kept
+  std::optional<fitting::CylinderModel> cylinder;     ///< kRobust: the recovered cylinder
+  std::size_t cylinder_hypotheses = 0;
+  /// kRobust: angle between each pose's normal and eq. (3)'s z-axis projection at the same point.
+  double max_normal_difference_deg = 0.0, median_normal_difference_deg = 0.0;
   std::vector<RemovedOutlier> outliers;
   double merge_radius = 0.0, target_spacing = 0.0;
   bool merge_radius_automatic = false;

@@ -1,0 +1,50 @@
+#pragma once
+/// \file surface_distance_filter.h
+/// \brief `pcl::FilterIndices` keeping the points within a distance of a fitted cylinder's surface.
+
+#include <pcl/filters/filter_indices.h>
+#include <pcl/point_types.h>
+
+#include "spacecurve/fitting/cylinder_model.h"
+
+namespace spacecurve::filters {
+
+/// \brief SurfaceDistanceFilter keeps the points whose distance to a cylinder's surface is at most a
+/// distance; with `setNegative(true)` it keeps the others (the outliers). Removed indices are available
+/// with `extract_removed_indices = true`, as for every `pcl::FilterIndices`.
+/// \code
+///   spacecurve::filters::SurfaceDistanceFilter<pcl::PointXYZ> filter(true);
+///   filter.setInputCloud(cloud);
+///   filter.setModel(model);            // from fitting::CylinderSegmentation
+///   filter.setDistance(0.5);           // 0: the model's own inlier threshold
+///   pcl::Indices kept;
+///   filter.filter(kept);
+///   const auto& outliers = *filter.getRemovedIndices();
+/// \endcode
+template <typename PointT>
+class SurfaceDistanceFilter : public pcl::FilterIndices<PointT> {
+ public:
+  explicit SurfaceDistanceFilter(bool extract_removed_indices = false)
+      : pcl::FilterIndices<PointT>(extract_removed_indices) {
+    this->filter_name_ = "SurfaceDistanceFilter";
+  }
+  void setModel(const fitting::CylinderModel& model) { model_ = model; }
+  const fitting::CylinderModel& getModel() const { return model_; }
+  /// Largest distance to the surface kept; 0 (default) uses the model's `threshold`.
+  void setDistance(double distance) { distance_ = distance; }
+  double getDistance() const { return distance_; }
+
+ protected:
+  void applyFilter(pcl::Indices& indices) override;
+
+ private:
+  fitting::CylinderModel model_;
+  double distance_ = 0.0;
+};
+
+extern template class SurfaceDistanceFilter<pcl::PointXYZ>;
+extern template class SurfaceDistanceFilter<pcl::PointXYZI>;
+extern template class SurfaceDistanceFilter<pcl::PointXYZRGB>;
+extern template class SurfaceDistanceFilter<pcl::PointNormal>;
+
+}  // namespace spacecurve::filters

@@ -1,0 +1,53 @@
+#include "cylinder_options.h"
+
+#include <sstream>
+
+#include "spacecurve/common/error.h"
+
+namespace spacecurve::tools {
+
+Eigen::Vector3d parseVector(const std::string& text, const std::string& what) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) parts.push_back(item);
+  Eigen::Vector3d v;
+  try {
+    if (parts.size() != 3) throw std::invalid_argument("count");
+    for (int k = 0; k < 3; ++k) {
+      std::size_t used = 0;
+      v[k] = std::stod(parts[static_cast<std::size_t>(k)], &used);
+      if (used != parts[static_cast<std::size_t>(k)].size()) throw std::invalid_argument("trailing");
+    }
+  } catch (const std::exception&) {
+    throw ConfigError(what + " '" + text + "': expected three numbers x,y,z");
+  }
+  if (!v.allFinite()) throw ConfigError(what + " '" + text + "': expected finite numbers");
+  return v;
+}
+
+void addCylinderOptions(CLI::App* cmd, CylinderOptions& o) {
+  fitting::CylinderFitConfig& c = o.config;
+  cmd->add_option("--threshold", c.distance_threshold, "Inlier distance to the cylinder; 0 = automatic (5 robust sigmas)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--radius-min", c.radius_min, "Smallest cylinder radius accepted")->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--radius-max", c.radius_max, "Largest cylinder radius accepted; 0 = bounding-box diagonal")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--axis-prior", o.axis_prior, "Expected cylinder axis direction x,y,z");
+  cmd->add_option("--max-angle", c.axis_prior_max_angle_deg, "Largest angle of the axis from --axis-prior, degrees")
+      ->check(CLI::Range(0.001, 90.0))->capture_default_str();
+  cmd->add_option("--max-iterations", c.max_iterations, "RANSAC hypotheses per axis direction (pairs with normals)")
+      ->check(CLI::Range(1, 1000000))->capture_default_str();
+  cmd->add_option("--min-inliers", c.min_inlier_fraction, "Smallest fraction of points on the cylinder")
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+  cmd->add_option("--seed", c.seed, "Random seed: same seed, same result")->capture_default_str();
+  cmd->add_option("--threads", c.num_threads, "OpenMP threads; 0 = all")->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+}
+
+void finishCylinderOptions(CylinderOptions& o) {
+  if (!o.axis_prior.empty()) o.config.axis_prior = parseVector(o.axis_prior, "--axis-prior");
+  o.config.validate();
+}
+
+}  // namespace spacecurve::tools
