@@ -11,6 +11,7 @@ endif()
 
 option(SPACECURVE_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(SPACECURVE_BUILD_TESTS "Build the gtest suite" ON)
+option(SPACECURVE_BUILD_BENCHMARKS "Build the benchmark programs (compare with PCL)" OFF)
 
 find_program(SPACECURVE_CCACHE ccache)
 if(SPACECURVE_CCACHE)
@@ -54,6 +55,8 @@ add_library(spacecurve
   curves/src/cubic_spline3.cpp
   curves/src/angle_ordering.cpp
   curves/src/curve_sampler.cpp
+  curves/src/curve_ordering.cpp
+  curves/src/curves_instantiate.cpp
   poses/src/normal_source.cpp
   poses/src/tangent.cpp
   poses/src/frame.cpp
@@ -73,6 +76,9 @@ target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::O
 spacecurve_warnings(spacecurve)
 
 add_subdirectory(tools)
+if(SPACECURVE_BUILD_BENCHMARKS)
+  add_subdirectory(tools/bench)
+endif()
 
 if(SPACECURVE_BUILD_TESTS)
   enable_testing()

@@ -34,7 +34,7 @@ void addCylinderOptions(CLI::App* cmd, CylinderOptions& o) {
   cmd->add_option("--radius-max", c.radius_max, "Largest cylinder radius accepted; 0 = bounding-box diagonal")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--axis-prior", o.axis_prior, "Expected cylinder axis direction x,y,z");
-  cmd->add_option("--max-angle", c.axis_prior_max_angle_deg, "Largest angle of the axis from --axis-prior, degrees")
+  cmd->add_option("--prior-angle", c.axis_prior_max_angle_deg, "Largest angle of the axis from --axis-prior, degrees")
       ->check(CLI::Range(0.001, 90.0))->capture_default_str();
   cmd->add_option("--max-iterations", c.max_iterations, "RANSAC hypotheses per axis direction (pairs with normals)")
       ->check(CLI::Range(1, 1000000))->capture_default_str();

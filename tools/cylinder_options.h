@@ -14,7 +14,7 @@ struct CylinderOptions {
   std::string axis_prior;  ///< "x,y,z" or empty
 };
 
-/// Registers --threshold, --radius-min, --radius-max, --axis-prior, --max-angle, --max-iterations, --seed,
+/// Registers --threshold, --radius-min, --radius-max, --axis-prior, --prior-angle, --max-iterations, --seed,
 /// --threads, --min-inliers on `cmd`.
 void addCylinderOptions(CLI::App* cmd, CylinderOptions& options);
 

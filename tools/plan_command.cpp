@@ -41,7 +41,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   cmd->add_option("--method", o.method,
                   "robust: recover the cylinder axis; paper: the seed paper's method (z axis, eq. 1-5)")
       ->check(CLI::IsMember({"robust", "paper"}))->capture_default_str();
-  cmd->add_option("--subdivisions", o.config.subdivisions, "Equal parameter steps between targets")
+  cmd->add_option("--subdivisions", o.config.sampling.subdivisions, "At least this many parts between targets")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--closed", o.closed, "Whether the curve closes: auto, yes, no")
       ->check(CLI::IsMember({"auto", "yes", "no"}))->capture_default_str();
@@ -54,6 +54,21 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
                   "--method paper: radial outlier cut in robust sigmas (1.4826 MAD)")
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--columns", o.columns, "Text fields of x,y,z: names (nx,ny,nz) or 0-based indices (3,4,5)");
+  cmd->add_option("--order", o.order, "general: along the curve (robust default); angle: about the axis (paper default)")
+      ->check(CLI::IsMember({"general", "angle"}));
+  cmd->add_flag("--largest-curve", o.config.largest_curve, "Several separate curves: plan the largest");
+  cmd->add_option("--smoothing", o.config.smoothing,
+                  "Smoothing spline within this distance of the targets (dense noisy samples; open curves)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--step", o.config.sampling.step, "No two poses farther apart along the curve than this")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--chord-tolerance", o.config.sampling.chord_tolerance,
+                  "No chord between poses strays farther than this from the curve")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-angle", o.config.max_angle_deg, "Consecutive frames turn by at most this, degrees")
+      ->check(CLI::Range(0.0, 179.0));
+  cmd->add_option("--tangent", o.tangent, "analytic: spline derivative (robust default); difference: eq. 1-2 (paper)")
+      ->check(CLI::IsMember({"analytic", "difference"}));
   addCylinderOptions(cmd, o.cylinder);
   return cmd;
 }
@@ -62,6 +77,8 @@ void runPlan(PlanOptions& o) {
   o.config.method = planner::parseMethod(o.method);
   o.config.closure = curves::parseClosure(o.closed);
   o.config.parameterization = fitting::parseParameterization(o.parameterization);
+  if (!o.order.empty()) o.config.order = planner::parseOrderMethod(o.order);
+  if (!o.tangent.empty()) o.config.tangent = poses::parseTangentMethod(o.tangent);
   finishCylinderOptions(o.cylinder);
   o.config.cylinder = o.cylinder.config;
   o.config.validate();

@@ -18,6 +18,8 @@ struct PlanOptions {
   std::string method = "robust";
   std::string closed = "auto";
   std::string parameterization = "centripetal";
+  std::string order;    ///< empty: the method's default
+  std::string tangent;  ///< empty: the method's default
   planner::PlannerConfig config;
   CylinderOptions cylinder;
 };

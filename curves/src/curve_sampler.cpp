@@ -1,24 +1,124 @@
 #include "spacecurve/curves/curve_sampler.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "spacecurve/common/error.h"
 
 namespace spacecurve::curves {
 
 std::vector<CurveSample> sampleSubdivisions(const CubicSpline3& spline, int subdivisions) {
   if (subdivisions < 1) throw ConfigError("subdivisions must be >= 1, got " + std::to_string(subdivisions));
+  return sampleParts(spline, {subdivisions}, false);
+}
+
+void SamplingConfig::validate() const {
+  if (subdivisions < 1 || subdivisions > 100000)
+    throw ConfigError("subdivisions must be in [1, 100000], got " + std::to_string(subdivisions));
+  if (step < 0.0) throw ConfigError("step must be >= 0 (0: off)");
+  if (chord_tolerance < 0.0) throw ConfigError("chord tolerance must be >= 0 (0: off)");
+}
+
+namespace {
+
+// Local position u in segment i where the arc length from its start is `target` (Newton, safeguarded).
+double uAtLength(const CubicSpline3& spline, std::size_t i, double target, double guess) {
+  const double total = spline.arcLength(i);
+  double lo = 0.0, hi = 1.0, u = guess;
+  for (int it = 0; it < 30; ++it) {
+    const double f = spline.arcLength(i, u) - target;
+    if (std::abs(f) <= 1e-12 * std::max(1.0, total)) break;
+    if (f > 0) hi = u; else lo = u;
+    const double speed = spline.derivative(i, u).norm() * spline.segmentSpan(i);
+    double next = speed > 0.0 ? u - f / speed : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    u = next;
+  }
+  return u;
+}
+
+double chordDeviation(const CubicSpline3& spline, std::size_t i, double u0, double u1) {
+  const Eigen::Vector3d a = spline.position(i, u0), b = spline.position(i, u1);
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  double worst = 0.0;
+  for (int k = 1; k < 8; ++k) {
+    const Eigen::Vector3d p = spline.position(i, u0 + (u1 - u0) * k / 8.0);
+    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    worst = std::max(worst, (p - (a + t * ab)).norm());
+  }
+  return worst;
+}
+
+}  // namespace
+
+std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfig& config) {
+  config.validate();
+  std::vector<int> parts(spline.segmentCount(), config.subdivisions);
+  for (std::size_t i = 0; i < spline.segmentCount(); ++i) {
+    const double length = spline.arcLength(i);
+    if (config.step > 0.0) parts[i] = std::max(parts[i], static_cast<int>(std::ceil(length / config.step - 1e-9)));
+    if (config.chord_tolerance > 0.0) {
+      double kappa = 0.0;
+      for (int k = 0; k <= 16; ++k) kappa = std::max(kappa, spline.curvature(i, k / 16.0));
+      if (kappa > 0.0)
+        parts[i] = std::max(parts[i], static_cast<int>(std::ceil(length / std::sqrt(8.0 * config.chord_tolerance / kappa))));
+    }
+    parts[i] = std::min(parts[i], 1000000);
+  }
+  if (config.chord_tolerance > 0.0) {
+    for (int guard = 0; guard < 20; ++guard) {
+      const auto samples = sampleParts(spline, parts, !config.paperSteps());
+      bool ok = true;
+      for (std::size_t j = 0; j < samples.size(); ++j) {
+        const CurveSample& a = samples[j];
+        if (a.segment >= spline.segmentCount()) continue;
+        const bool last_of_segment = j + 1 == samples.size() || samples[j + 1].segment != a.segment;
+        const double u1 = last_of_segment ? 1.0 : samples[j + 1].u;
+        if (chordDeviation(spline, a.segment, a.u, u1) > config.chord_tolerance) {
+          parts[a.segment] = std::min(2 * parts[a.segment], 1000000);
+          ok = false;
+        }
+      }
+      if (ok) break;
+    }
+  }
+  return parts;
+}
+
+std::vector<CurveSample> sampleParts(const CubicSpline3& spline, const std::vector<int>& parts, bool equal_arc_length) {
   std::vector<CurveSample> samples;
   const std::size_t segments = spline.segmentCount();
-  samples.reserve(segments * static_cast<std::size_t>(subdivisions) + 1);
-  double before = 0.0;  // arc length up to the start of the current segment
+  double before = 0.0;
   for (std::size_t i = 0; i < segments; ++i) {
-    for (int j = 0; j < subdivisions; ++j) {
-      const double u = static_cast<double>(j) / subdivisions;
-      samples.push_back({i, u, before + (j == 0 ? 0.0 : spline.arcLength(i, u)), spline.position(i, u)});
+    const int count = parts[std::min(i, parts.size() - 1)];
+    const double length = spline.arcLength(i);
+    for (int j = 0; j < count; ++j) {
+      double u = static_cast<double>(j) / count, s = 0.0;
+      if (j > 0 && equal_arc_length) {
+        s = length * j / count;
+        u = uAtLength(spline, i, s, u);
+      } else if (j > 0) {
+        s = spline.arcLength(i, u);
+      }
+      samples.push_back({i, u, before + s, spline.position(i, u), spline.derivative(i, u)});
     }
-    before += spline.arcLength(i);
+    before += length;
   }
-  if (!spline.closed() && segments > 0) samples.push_back({segments, 0.0, before, spline.position(segments - 1, 1.0)});
+  if (!spline.closed() && segments > 0)
+    samples.push_back({segments, 0.0, before, spline.position(segments - 1, 1.0), spline.derivative(segments - 1, 1.0)});
   return samples;
+}
+
+double largestChordDeviation(const CubicSpline3& spline, const std::vector<CurveSample>& samples) {
+  double worst = 0.0;
+  for (std::size_t j = 0; j < samples.size(); ++j) {
+    const CurveSample& a = samples[j];
+    if (a.segment >= spline.segmentCount()) continue;
+    const bool last_of_segment = j + 1 == samples.size() || samples[j + 1].segment != a.segment;
+    worst = std::max(worst, chordDeviation(spline, a.segment, a.u, last_of_segment ? 1.0 : samples[j + 1].u));
+  }
+  return worst;
 }
 
 }  // namespace spacecurve::curves

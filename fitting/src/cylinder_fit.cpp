@@ -234,13 +234,15 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
                        0);
 
   // Refine every candidate on a subsample and keep the one that explains it best at the coarse threshold.
+  // Candidates compete on a small subsample; the winner is settled again on the larger one.
   const auto subset = sampleIndices(n, config.max_refinement_points, config.seed + 2);
+  const auto small = sampleIndices(n, std::min<std::size_t>(config.max_refinement_points, 5000), config.seed + 2);
   Settled best;
   double best_score = std::numeric_limits<double>::infinity();
   for (const Candidate& c : candidates) {
-    const Settled s = settle(points, subset, c, coarse, config.distance_threshold, floor, config);
+    const Settled s = settle(points, small, c, coarse, config.distance_threshold, floor, config);
     if (s.cylinder.radius < limits.radius_min || s.cylinder.radius > limits.radius_max) continue;
-    const double score = msac(detail::residuals(points, &subset, s.cylinder, config.num_threads), coarse);
+    const double score = msac(detail::residuals(points, &small, s.cylinder, config.num_threads), coarse);
     if (score < best_score) {
       best_score = score;
       best = s;
@@ -252,6 +254,16 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
                            "]; best candidate has " + count(candidates.front().inliers) + " inliers (of the " +
                            count(scoring.size()) + "-point scoring sample)",
                        candidates.front().inliers);
+  if (subset.size() > small.size()) {
+    Candidate winner;
+    winner.cylinder = best.cylinder;
+    winner.threshold = best.threshold;
+    const Settled again = settle(points, subset, winner, coarse, config.distance_threshold, floor, config);
+    best.cylinder = again.cylinder;
+    best.threshold = again.threshold;
+    best.iterations += again.iterations;
+    best.converged = again.converged;
+  }
   // Final pass over every point at the settled threshold.
   const auto e = detail::residuals(points, nullptr, best.cylinder, config.num_threads);
   std::vector<std::size_t> all(n);

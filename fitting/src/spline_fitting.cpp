@@ -52,7 +52,146 @@ double exponentOf(Parameterization p) {
   }
 }
 
+// The cubic spline with values `values` and second derivatives `second` at the knots.
+curves::CubicSpline3 fromSecondDerivatives(const Points3& values, std::vector<double> knots, const Vectors& second,
+                                           bool closed) {
+  const std::size_t n = values.size(), segments = knots.size() - 1;
+  std::vector<curves::CubicSpline3::Segment> coefficients(segments);
+  for (std::size_t i = 0; i < segments; ++i) {
+    const std::size_t j = (i + 1) % n;
+    const double h = knots[i + 1] - knots[i];
+    const Eigen::Vector3d& m0 = second[i];
+    const Eigen::Vector3d& m1 = second[j];
+    const Eigen::Vector3d slope = (values[j] - values[i]) / h;
+    coefficients[i] = {values[i], slope - h * (2.0 * m0 + m1) / 6.0, 0.5 * m0, (m1 - m0) / (6.0 * h)};
+  }
+  return curves::CubicSpline3(std::move(knots), std::move(coefficients), closed);
+}
+
+// Solves the symmetric positive definite pentadiagonal system (d0 main, d1 first, d2 second off-diagonal)
+// by banded Cholesky, for three right-hand sides at once.
+Vectors solvePentadiagonal(std::vector<double> d0, std::vector<double> d1, std::vector<double> d2, Vectors rhs) {
+  const std::size_t m = d0.size();
+  // L with unit diagonal: A = L D L^T; l1[i] = L(i+1, i), l2[i] = L(i+2, i).
+  std::vector<double> diag(m), l1(m, 0.0), l2(m, 0.0);
+  for (std::size_t i = 0; i < m; ++i) {
+    double dii = d0[i];
+    if (i >= 1) dii -= l1[i - 1] * l1[i - 1] * diag[i - 1];
+    if (i >= 2) dii -= l2[i - 2] * l2[i - 2] * diag[i - 2];
+    diag[i] = dii;
+    if (i + 1 < m) {
+      double a = d1[i];
+      if (i >= 1) a -= l2[i - 1] * l1[i - 1] * diag[i - 1];
+      l1[i] = a / dii;
+    }
+    if (i + 2 < m) l2[i] = d2[i] / dii;
+  }
+  for (std::size_t i = 0; i < m; ++i) {  // forward: L z = rhs
+    if (i >= 1) rhs[i] -= l1[i - 1] * rhs[i - 1];
+    if (i >= 2) rhs[i] -= l2[i - 2] * rhs[i - 2];
+  }
+  for (std::size_t i = 0; i < m; ++i) rhs[i] /= diag[i];
+  for (std::size_t i = m; i-- > 0;) {  // backward: L^T x = z
+    if (i + 1 < m) rhs[i] -= l1[i] * rhs[i + 1];
+    if (i + 2 < m) rhs[i] -= l2[i] * rhs[i + 2];
+  }
+  return rhs;
+}
+
+// Reinsch's smoothing spline for one lambda: values f and interior second derivatives gamma.
+struct Smoothed {
+  Points3 values;
+  Vectors second;
+  double deviation = 0.0;
+};
+
+Smoothed smoothFor(const Points3& y, const std::vector<double>& h, double lambda) {
+  const std::size_t n = y.size(), m = n - 2;
+  // Q (n x m): column j (interior knot j + 1) has 1/h_j, -1/h_j - 1/h_{j+1}, 1/h_{j+1} at rows j, j+1, j+2.
+  const auto qa = [&](std::size_t j) { return 1.0 / h[j]; };
+  const auto qb = [&](std::size_t j) { return -1.0 / h[j] - 1.0 / h[j + 1]; };
+  const auto qc = [&](std::size_t j) { return 1.0 / h[j + 1]; };
+  std::vector<double> d0(m), d1(m, 0.0), d2(m, 0.0);
+  Vectors rhs(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    d0[j] = (h[j] + h[j + 1]) / 3.0 + lambda * (qa(j) * qa(j) + qb(j) * qb(j) + qc(j) * qc(j));
+    if (j + 1 < m) d1[j] = h[j + 1] / 6.0 + lambda * (qb(j) * qa(j + 1) + qc(j) * qb(j + 1));
+    if (j + 2 < m) d2[j] = lambda * qc(j) * qa(j + 2);
+    rhs[j] = qa(j) * y[j] + qb(j) * y[j + 1] + qc(j) * y[j + 2];
+  }
+  const Vectors gamma = solvePentadiagonal(d0, d1, d2, rhs);
+  Smoothed out;
+  out.values = y;
+  for (std::size_t j = 0; j < m; ++j) {  // f = y - lambda Q gamma
+    out.values[j] -= lambda * qa(j) * gamma[j];
+    out.values[j + 1] -= lambda * qb(j) * gamma[j];
+    out.values[j + 2] -= lambda * qc(j) * gamma[j];
+  }
+  out.second.assign(n, Eigen::Vector3d::Zero());
+  for (std::size_t j = 0; j < m; ++j) out.second[j + 1] = gamma[j];
+  for (std::size_t i = 0; i < n; ++i) out.deviation = std::max(out.deviation, (out.values[i] - y[i]).norm());
+  return out;
+}
+
+std::vector<double> movingAverageChord(const Points3& points) {
+  const std::size_t n = points.size();
+  constexpr std::size_t kHalf = 3;
+  Points3 mean(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t lo = i >= kHalf ? i - kHalf : 0, hi = std::min(n - 1, i + kHalf);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t k = lo; k <= hi; ++k) sum += points[k];
+    mean[i] = sum / static_cast<double>(hi - lo + 1);
+  }
+  std::vector<double> t(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) t[i] = t[i - 1] + (mean[i] - mean[i - 1]).norm();
+  return t;
+}
+
 }  // namespace
+
+curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance, const std::vector<double>* parameter) {
+  if (!(tolerance > 0.0)) throw ConfigError("smoothing tolerance must be > 0");
+  const std::size_t n = points.size();
+  if (n < 3) throw DataError("a smoothing spline needs at least 3 samples, got " + std::to_string(n));
+  if (parameter && parameter->size() != n) throw ConfigError("smoothing spline: one parameter per sample");
+  std::vector<double> t = parameter ? *parameter : movingAverageChord(points);
+  const double span = t.back() - t.front();
+  if (!(span > 0.0)) throw DataError("smoothing spline: the samples do not advance along a curve");
+  for (std::size_t i = 1; i < n; ++i) t[i] = std::max(t[i], t[i - 1] + 1e-9 * span);  // strictly increasing
+  std::vector<double> h(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) h[i] = t[i + 1] - t[i];
+  // Largest lambda whose deviation stays within the tolerance. The deviation grows with lambda (0 at
+  // lambda = 0, interpolation): find a feasible and an infeasible lambda by decades, then bisect in log.
+  const double mean_h = span / static_cast<double>(n - 1);
+  double feasible = 0.0, infeasible = 1e-6 * mean_h * mean_h * mean_h;
+  Smoothed best;
+  bool found = false;
+  for (int k = 0; k < 60; ++k) {
+    Smoothed s = smoothFor(points, h, infeasible);
+    if (s.deviation > tolerance) {
+      if (found) break;
+      infeasible /= 1e3;  // too smooth already: look lower
+      continue;
+    }
+    feasible = infeasible;
+    best = std::move(s);
+    found = true;
+    infeasible *= 10.0;
+  }
+  if (!found) return interpolateSpline(points, {Parameterization::kChordLength, false});
+  for (int k = 0; k < 40 && infeasible / feasible > 1.01; ++k) {
+    const double mid = std::sqrt(feasible * infeasible);
+    Smoothed s = smoothFor(points, h, mid);
+    if (s.deviation <= tolerance) {
+      feasible = mid;
+      best = std::move(s);
+    } else {
+      infeasible = mid;
+    }
+  }
+  return fromSecondDerivatives(best.values, std::move(t), best.second, false);
+}
 
 Parameterization parseParameterization(const std::string& name) {
   if (name == "centripetal") return Parameterization::kCentripetal;
@@ -119,13 +258,7 @@ curves::CubicSpline3 interpolateSpline(const Points3& points, const SplineFittin
     for (std::size_t k = 0; k < m; ++k) second[k + 1] = interior[k];
   }
 
-  std::vector<curves::CubicSpline3::Segment> coefficients(segments);
-  for (std::size_t i = 0; i < segments; ++i) {
-    const Eigen::Vector3d& m0 = second[i];
-    const Eigen::Vector3d& m1 = second[next(i)];
-    coefficients[i] = {points[i], slope[i] - h[i] * (2.0 * m0 + m1) / 6.0, 0.5 * m0, (m1 - m0) / (6.0 * h[i])};
-  }
-  return curves::CubicSpline3(std::move(knots), std::move(coefficients), closed);
+  return fromSecondDerivatives(points, std::move(knots), second, closed);
 }
 
 }  // namespace spacecurve::fitting

@@ -1,4 +1,6 @@
 // The plan report as JSON (nlohmann::ordered_json keeps the keys in the order written here).
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "spacecurve/planner/planner.h"
@@ -63,10 +65,23 @@ std::string reportToJson(const PlanReport& r) {
   j["closed"] = r.closed;
   j["largest_gap"] = r.largest_gap;
   j["median_step"] = r.median_step;
+  j["order"] = toString(r.order);
+  if (r.order == OrderMethod::kGeneral) {
+    j["curves_found"] = r.curve_sizes;
+    j["targets_dropped"] = r.curve_dropped;
+  }
   j["parameterization"] = fitting::toString(r.parameterization);
-  j["subdivisions"] = r.subdivisions;
+  if (r.smoothing > 0.0) j["smoothing"] = r.smoothing;
+  j["subdivisions"] = r.sampling.subdivisions;
+  if (r.sampling.step > 0.0) j["step"] = r.sampling.step;
+  if (r.sampling.chord_tolerance > 0.0) j["chord_tolerance"] = r.sampling.chord_tolerance;
+  if (r.max_angle_deg > 0.0) j["max_angle_deg"] = r.max_angle_deg;
   j["poses"] = r.poses;
   j["arc_length"] = r.arc_length;
+  j["max_chord_deviation"] = r.max_chord_deviation;
+  j["min_radius_of_curvature"] = std::isfinite(r.min_radius_of_curvature) ? nlohmann::ordered_json(r.min_radius_of_curvature) : nlohmann::ordered_json(nullptr);
+  j["max_frame_rotation_deg"] = r.max_frame_rotation_deg;
+  j["median_frame_rotation_deg"] = r.median_frame_rotation_deg;
   j["tangent"] = r.tangent;
   j["normal"] = r.normal;
   j["max_tangent_correction_deg"] = r.max_tangent_correction_deg;

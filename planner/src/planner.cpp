@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/curves/curve_ordering.h"
 #include "spacecurve/curves/curve_sampler.h"
 #include "spacecurve/poses/pose_estimation.h"
 
@@ -17,9 +19,18 @@ Method parseMethod(const std::string& name) {
 
 const char* toString(Method m) { return m == Method::kPaper ? "paper" : "robust"; }
 
+OrderMethod parseOrderMethod(const std::string& name) {
+  if (name == "general") return OrderMethod::kGeneral;
+  if (name == "angle") return OrderMethod::kAngle;
+  throw ConfigError("order '" + name + "': expected general or angle");
+}
+
+const char* toString(OrderMethod m) { return m == OrderMethod::kAngle ? "angle" : "general"; }
+
 void PlannerConfig::validate() const {
-  if (subdivisions < 1 || subdivisions > 100000)
-    throw ConfigError("subdivisions must be in [1, 100000], got " + std::to_string(subdivisions));
+  sampling.validate();
+  if (smoothing < 0.0) throw ConfigError("smoothing must be >= 0 (0: interpolate)");
+  if (max_angle_deg < 0.0 || max_angle_deg >= 180.0) throw ConfigError("max angle must be in [0, 180) degrees");
   if (!(outliers.max_sigmas > 0.0)) throw ConfigError("outlier sigmas must be > 0");
   if (duplicates.radius < 0.0) throw ConfigError("merge radius must be >= 0 (0 = automatic)");
   if (!(duplicates.spacing_fraction > 0.0)) throw ConfigError("merge spacing fraction must be > 0");
@@ -101,34 +112,104 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
                     " points left: " + std::to_string(report.outliers.size()) + " outliers, " +
                     std::to_string(merged.merged) + " duplicates)");
 
-  // The paper orders its targets by angle about the z axis; kRobust about the recovered axis.
-  curves::AngleOrderingConfig ordering;
-  ordering.axis = axis;
-  ordering.closure = config.closure;
-  ordering.max_closing_gap = config.max_closing_gap;
-  const curves::CurveOrder order = curves::orderByAngle(merged.points, ordering);
-  report.closed = order.closed;
-  report.largest_gap = order.largest_gap;
-  report.median_step = order.median_step;
-  result.targets = pick(merged.points, order.order);
+  // Order: the paper by angle about z; kRobust along the curve (helices, seams), travel counter-clockwise
+  // about the recovered axis.
+  report.order = config.orderMethod();
+  std::vector<double> parameter;
+  Points3 targets;
+  if (report.order == OrderMethod::kAngle) {
+    curves::AngleOrderingConfig ordering;
+    ordering.axis = axis;
+    ordering.closure = config.closure;
+    ordering.max_closing_gap = config.max_closing_gap;
+    const curves::CurveOrder order = curves::orderByAngle(merged.points, ordering);
+    report.closed = order.closed;
+    report.largest_gap = order.largest_gap;
+    report.median_step = order.median_step;
+    targets = pick(merged.points, order.order);
+  } else {
+    curves::CurveOrderingConfig ordering;
+    ordering.closure = config.closure;
+    ordering.keep_largest = config.largest_curve;
+    ordering.axis = axis;
+    const curves::CurveOrderingResult order = curves::orderAlongCurve(merged.points, ordering);
+    report.closed = order.order.closed;
+    report.largest_gap = order.order.largest_gap;
+    report.median_step = order.order.median_step;
+    report.curve_sizes = order.curve_sizes;
+    report.curve_dropped = order.dropped;
+    targets = pick(merged.points, order.order.order);
+    parameter = order.parameter;
+    if (targets.size() < config.min_targets)
+      throw DataError("the largest curve has " + std::to_string(targets.size()) + " targets, fewer than " +
+                      std::to_string(config.min_targets));
+  }
+  result.targets = targets;
 
-  // Section 3.1: cubic spline through the ordered targets, then equal parameter steps.
-  fitting::SplineFittingConfig spline_config;
-  spline_config.parameterization = config.parameterization;
-  spline_config.closed = order.closed;
-  const curves::CubicSpline3 spline = fitting::interpolateSpline(result.targets, spline_config);
+  // Section 3.1: cubic spline through the ordered targets (or a smoothing spline near dense samples).
   report.parameterization = config.parameterization;
-  report.subdivisions = config.subdivisions;
+  report.smoothing = config.smoothing;
+  curves::CubicSpline3 spline;
+  if (config.smoothing > 0.0) {
+    if (report.closed) throw ConfigError("--smoothing applies to open curves; this one closes (use --closed no)");
+    spline = fitting::smoothingSpline(targets, config.smoothing, parameter.empty() ? nullptr : &parameter);
+  } else {
+    fitting::SplineFittingConfig spline_config;
+    spline_config.parameterization = config.parameterization;
+    spline_config.closed = report.closed;
+    spline = fitting::interpolateSpline(targets, spline_config);
+  }
   report.arc_length = spline.length();
-  const auto samples = curves::sampleSubdivisions(spline, config.subdivisions);
 
-  // eq. (1)-(5); kRobust departs from eq. (3): b is radial from the recovered axis, not from z.
+  // Sampling, tangents, normals, frames: eq. (1)-(5). kRobust departs from eq. (3) (b is radial from the
+  // recovered axis) and from eq. (1)-(2) (k is the spline's derivative).
   const poses::ZAxisNormal z_normals;
   const poses::AxisNormal axis_normals(axis);
   const poses::NormalSource& normals =
       config.method == Method::kPaper ? static_cast<const poses::NormalSource&>(z_normals) : axis_normals;
-  poses::PoseEstimationResult estimated = poses::estimatePosesByDifference(samples, order.closed, normals);
+  const poses::TangentMethod tangent = config.tangentMethod();
+  report.sampling = config.sampling;
+  report.max_angle_deg = config.max_angle_deg;
+  std::vector<int> parts = curves::partsPerSegment(spline, config.sampling);
+  const bool arc_steps = !config.sampling.paperSteps() || config.max_angle_deg > 0.0;
+  std::vector<curves::CurveSample> samples;
+  poses::PoseEstimationResult estimated;
+  for (int round = 0; round < 24; ++round) {  // refine where consecutive frames turn too far
+    samples = curves::sampleParts(spline, parts, arc_steps);
+    estimated = poses::estimatePoses(samples, report.closed, normals, tangent);
+    if (!(config.max_angle_deg > 0.0)) break;
+    const double limit = config.max_angle_deg * M_PI / 180.0;
+    bool ok = true;
+    const std::size_t count = estimated.poses.size();
+    for (std::size_t j = 0; j + 1 < count + (report.closed ? 1 : 0); ++j) {
+      const double angle = poses::rotationBetween(estimated.poses[j], estimated.poses[(j + 1) % count]);
+      if (angle <= limit) continue;
+      ok = false;
+      const std::size_t segment = std::min(samples[j].segment, parts.size() - 1);
+      const int wanted = static_cast<int>(std::ceil(parts[segment] * std::max(1.5, 1.1 * angle / limit)));
+      parts[segment] = std::min(std::max(parts[segment] + 1, wanted), 1000000);
+    }
+    if (ok) break;
+  }
   report.normal = normals.name();
+  report.tangent = poses::toString(tangent);
+  report.poses = estimated.poses.size();
+  report.max_tangent_correction_deg = estimated.max_tangent_correction_deg;
+  report.max_chord_deviation = curves::largestChordDeviation(spline, samples);
+  double kappa = 0.0;
+  for (std::size_t i = 0; i < spline.segmentCount(); ++i)
+    for (int k = 0; k <= 16; ++k) kappa = std::max(kappa, spline.curvature(i, k / 16.0));
+  report.min_radius_of_curvature = kappa > 0.0 ? 1.0 / kappa : std::numeric_limits<double>::infinity();
+  std::vector<double> rotations;
+  const std::size_t count = estimated.poses.size();
+  for (std::size_t j = 0; j + 1 < count + (report.closed && count > 1 ? 1 : 0); ++j)
+    rotations.push_back(poses::rotationBetween(estimated.poses[j], estimated.poses[(j + 1) % count]) * 180.0 / M_PI);
+  if (!rotations.empty()) {
+    report.max_frame_rotation_deg = *std::max_element(rotations.begin(), rotations.end());
+    std::nth_element(rotations.begin(), rotations.begin() + static_cast<std::ptrdiff_t>(rotations.size() / 2),
+                     rotations.end());
+    report.median_frame_rotation_deg = rotations[rotations.size() / 2];
+  }
   if (config.method == Method::kRobust) {
     std::vector<double> differences;
     for (const auto& pose : estimated.poses)
@@ -136,12 +217,11 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
                             180.0 / M_PI);
     if (!differences.empty()) {
       report.max_normal_difference_deg = *std::max_element(differences.begin(), differences.end());
-      std::nth_element(differences.begin(), differences.begin() + differences.size() / 2, differences.end());
+      std::nth_element(differences.begin(), differences.begin() + static_cast<std::ptrdiff_t>(differences.size() / 2),
+                       differences.end());
       report.median_normal_difference_deg = differences[differences.size() / 2];
     }
   }
-  report.poses = estimated.poses.size();
-  report.max_tangent_correction_deg = estimated.max_tangent_correction_deg;
   result.poses = std::move(estimated.poses);
   return result;
 }

@@ -85,12 +85,12 @@ TEST(PaperMethod, OpenHelixAboutZ) {
 TEST(PaperMethod, SubdivisionsAndClosureAreHonoured) {
   const auto truth = test::closedWave(45.0, 0.0, 5.0, 2, 20);
   PlannerConfig config = paper();
-  config.subdivisions = 4;
+  config.sampling.subdivisions = 4;
   config.closure = curves::Closure::kOpen;
   const PlanResult result = plan(shuffledSet(truth, 1), config);
   EXPECT_FALSE(result.report.closed);
   EXPECT_EQ(result.poses.size(), 19u * 4 + 1);
-  config.subdivisions = 0;
+  config.sampling.subdivisions = 0;
   EXPECT_THROW(plan(shuffledSet(truth, 1), config), ConfigError);
 }
 

@@ -53,8 +53,8 @@ TEST(ForwardDifference, StaysWithinTheChordAngleBound) {
 TEST(PoseEstimation, ExactHelixSamplesGiveAnalyticNormalsAndOrthonormalFrames) {
   const auto truth = test::helix(40.0, 6.0, 0.0, 5.0, 200);
   std::vector<curves::CurveSample> samples;
-  for (std::size_t j = 0; j < truth.size(); ++j) samples.push_back({j, 0.0, 0.0, truth[j].p});
-  const PoseEstimationResult result = estimatePosesByDifference(samples, false, ZAxisNormal());
+  for (std::size_t j = 0; j < truth.size(); ++j) samples.push_back({j, 0.0, 0.0, truth[j].p, truth[j].tangent});
+  const PoseEstimationResult result = estimatePoses(samples, false, ZAxisNormal());
   ASSERT_EQ(result.poses.size(), truth.size());
   double worst_tangent = 0.0;
   for (std::size_t j = 0; j < truth.size(); ++j) {
@@ -68,7 +68,7 @@ TEST(PoseEstimation, ExactHelixSamplesGiveAnalyticNormalsAndOrthonormalFrames) {
   // Step 0.025 rad on a helix with kappa = 40 / (40^2 + 6^2): half the turn of one step, plus the end.
   const double step = 5.0 / 199 * std::hypot(40.0, 6.0);
   EXPECT_LT(worst_tangent, 40.0 / (40.0 * 40.0 + 36.0) * step * 1.05);
-  EXPECT_TRUE(estimatePosesByDifference({}, true, ZAxisNormal()).poses.empty());
+  EXPECT_TRUE(estimatePoses({}, true, ZAxisNormal()).poses.empty());
 }
 
 TEST(ForwardDifference, RejectsCoincidentPoints) {

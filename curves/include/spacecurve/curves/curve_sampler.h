@@ -17,7 +17,32 @@ struct CurveSample {
   double u = 0.0;           ///< local position in [0, 1) within that interval
   double s = 0.0;           ///< arc length from the first sample
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();  ///< the spline's first derivative there (analytic tangent)
 };
+
+/// \brief How densely to sample; every rule that is set applies and the finest wins, per segment.
+struct SamplingConfig {
+  int subdivisions = 10;         ///< at least this many parts per target interval (the paper: 10)
+  double step = 0.0;             ///< no part longer than this arc length (0: off)
+  double chord_tolerance = 0.0;  ///< no chord strays farther than this from the curve (0: off)
+
+  /// \throws ConfigError for a value out of range.
+  void validate() const;
+  /// True when only `subdivisions` is set: the paper's equal parameter steps.
+  bool paperSteps() const { return step == 0.0 && chord_tolerance == 0.0; }
+};
+
+/// \brief Parts per segment that satisfy `config`: the subdivisions, `ceil(length / step)`, and as many as
+/// the chord tolerance needs (from the segment's largest curvature, `chord = kappa l^2 / 8`, then checked
+/// on the curve and doubled until it holds).
+std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfig& config);
+
+/// \brief Samples `parts[i]` parts in every segment `i`: equal parameter steps when `equal_arc_length` is
+/// false (the paper), else equal arc length within the segment. Layout as sampleSubdivisions.
+std::vector<CurveSample> sampleParts(const CubicSpline3& spline, const std::vector<int>& parts, bool equal_arc_length);
+
+/// Largest distance between the curve and the chord of consecutive samples (checked at 7 points each).
+double largestChordDeviation(const CubicSpline3& spline, const std::vector<CurveSample>& samples);
 
 /// \brief `subdivisions` equal parameter steps in every segment (the paper: 10 equal parts).
 /// \details Samples sit at `u = j / subdivisions`, `j = 0 .. subdivisions - 1`, so every target is a

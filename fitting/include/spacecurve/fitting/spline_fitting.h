@@ -3,6 +3,7 @@
 /// \brief Interpolating cubic splines through ordered target points (the paper's section 3.1).
 
 #include <string>
+#include <vector>
 
 #include "spacecurve/common/types.h"
 #include "spacecurve/curves/cubic_spline3.h"
@@ -33,5 +34,16 @@ struct SplineFittingConfig {
 /// second derivatives at the knots, O(n). Needs 2 points (open) or 3 (closed).
 /// \throws DataError for too few points or two consecutive points at the same place.
 curves::CubicSpline3 interpolateSpline(const Points3& points, const SplineFittingConfig& config = {});
+
+/// \brief A cubic smoothing spline (Reinsch 1967) through dense noisy samples in order: the smoothest
+/// natural cubic (least integral of |p''|^2) whose values stay within `tolerance` of every sample.
+/// \details Minimises sum |y_i - f(t_i)|^2 + lambda * integral |f''|^2 for the largest lambda that keeps
+/// max_i |f(t_i) - y_i| <= tolerance (bisection on lambda, each step one banded Cholesky, O(n)). The
+/// parameter `t` is `parameter` when given (strictly increasing after ordering, e.g.
+/// curves::CurveOrderingResult::parameter), else the chord length of a 7-point moving average of the
+/// samples, which noise does not inflate. Open curves only; needs 3 samples.
+/// \throws DataError for fewer than 3 samples; ConfigError for a tolerance <= 0.
+curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance,
+                                     const std::vector<double>* parameter = nullptr);
 
 }  // namespace spacecurve::fitting

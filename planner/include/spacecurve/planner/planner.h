@@ -9,12 +9,14 @@
 
 #include "spacecurve/common/types.h"
 #include "spacecurve/curves/angle_ordering.h"
+#include "spacecurve/curves/curve_sampler.h"
 #include "spacecurve/filters/merge_duplicates.h"
 #include "spacecurve/filters/radial_outlier_rule.h"
 #include "spacecurve/fitting/cylinder_fit.h"
 #include "spacecurve/fitting/spline_fitting.h"
 #include "spacecurve/io/point_set.h"
 #include "spacecurve/poses/pose.h"
+#include "spacecurve/poses/pose_estimation.h"
 
 namespace spacecurve::planner {
 
@@ -23,6 +25,11 @@ enum class Method { kRobust, kPaper };
 Method parseMethod(const std::string& name);
 const char* toString(Method m);
 
+/// How targets are ordered: along the curve (curves::orderAlongCurve) or by angle about the axis.
+enum class OrderMethod { kGeneral, kAngle };
+OrderMethod parseOrderMethod(const std::string& name);  ///< `general` or `angle`
+const char* toString(OrderMethod m);
+
 /// \brief Every option of a plan, with the paper's values as defaults.
 struct PlannerConfig {
   Method method = Method::kRobust;
@@ -30,10 +37,21 @@ struct PlannerConfig {
   filters::RadialOutlierConfig outliers;   ///< kPaper: radial outlier rule about z
   filters::DuplicateMergeConfig duplicates;
   curves::Closure closure = curves::Closure::kAuto;
-  double max_closing_gap = 3.0;            ///< see curves::AngleOrderingConfig
+  double max_closing_gap = 3.0;            ///< angle ordering: see curves::AngleOrderingConfig
+  std::optional<OrderMethod> order;        ///< default: kAngle for kPaper, kGeneral for kRobust
+  bool largest_curve = false;              ///< several separate curves: plan the largest
   fitting::Parameterization parameterization = fitting::Parameterization::kCentripetal;
-  int subdivisions = 10;                   ///< equal parameter steps between targets (the paper: 10)
+  double smoothing = 0.0;                  ///< > 0: smoothing spline within this distance of the targets
+  curves::SamplingConfig sampling;         ///< subdivisions (the paper's 10), step, chord tolerance
+  double max_angle_deg = 0.0;              ///< > 0: consecutive frames turn by at most this (degrees)
+  std::optional<poses::TangentMethod> tangent;  ///< default: forward difference for kPaper, analytic else
   std::size_t min_targets = 4;             ///< fewer distinct targets after cleaning is an error
+
+  OrderMethod orderMethod() const { return order.value_or(method == Method::kPaper ? OrderMethod::kAngle : OrderMethod::kGeneral); }
+  poses::TangentMethod tangentMethod() const {
+    return tangent.value_or(method == Method::kPaper ? poses::TangentMethod::kForwardDifference
+                                                     : poses::TangentMethod::kAnalytic);
+  }
 
   /// \throws ConfigError for a value out of range.
   void validate() const;
@@ -67,10 +85,18 @@ struct PlanReport {
   std::size_t targets = 0;
   bool closed = false;
   double largest_gap = 0.0, median_step = 0.0;
+  OrderMethod order = OrderMethod::kAngle;
+  std::vector<std::size_t> curve_sizes;  ///< general ordering: points of each separate curve found
+  std::size_t curve_dropped = 0;         ///< targets left out with largest_curve
   fitting::Parameterization parameterization = fitting::Parameterization::kCentripetal;
-  int subdivisions = 10;
+  double smoothing = 0.0;
+  curves::SamplingConfig sampling;
+  double max_angle_deg = 0.0;
   std::size_t poses = 0;
   double arc_length = 0.0;
+  double max_chord_deviation = 0.0;      ///< between the spline and the chord of consecutive poses
+  double min_radius_of_curvature = 0.0;  ///< of the spline (infinite for a straight one)
+  double max_frame_rotation_deg = 0.0, median_frame_rotation_deg = 0.0;  ///< between consecutive poses
   std::string tangent = "forward-difference";
   std::string normal = "z-axis";
   double max_tangent_correction_deg = 0.0;

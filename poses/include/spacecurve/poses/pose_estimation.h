@@ -2,6 +2,7 @@
 /// \file pose_estimation.h
 /// \brief The pose sequence along a sampled curve: tangent, normal, frame for every discrete point.
 
+#include <string>
 #include <vector>
 
 #include "spacecurve/curves/curve_sampler.h"
@@ -10,16 +11,28 @@
 
 namespace spacecurve::poses {
 
+/// Where the tangent `k` comes from.
+enum class TangentMethod {
+  kAnalytic,           ///< the spline's derivative at the point (exact; independent of the sampling)
+  kForwardDifference,  ///< eq. (1)-(2): the chord to the next discrete point (the paper)
+};
+TangentMethod parseTangentMethod(const std::string& name);  ///< `analytic` or `difference`
+const char* toString(TangentMethod m);
+
 /// \brief The poses and the largest tangent correction any of them needed.
 struct PoseEstimationResult {
   std::vector<Pose> poses;
   double max_tangent_correction_deg = 0.0;
 };
 
-/// \brief The paper's poses: `k` by forward difference (eq. 1-2), `b` from `normals` (eq. 3 for
-/// ZAxisNormal), `m = b x k` (eq. 4), `T = [k m b p]` (eq. 5), with `k` made perpendicular to `b`.
-/// Empty in, empty out; one sample is an error (no difference can be formed).
-PoseEstimationResult estimatePosesByDifference(const std::vector<curves::CurveSample>& samples, bool closed,
-                                              const NormalSource& normals);
+/// \brief Poses along the samples: `k` by `tangent` (eq. 1-2 for kForwardDifference), `b` from `normals`
+/// (eq. 3 for ZAxisNormal), `m = b x k` (eq. 4), `T = [k m b p]` (eq. 5), with `k` made perpendicular to
+/// `b`. Empty in, empty out; one sample with kForwardDifference is an error (no difference can be formed).
+PoseEstimationResult estimatePoses(const std::vector<curves::CurveSample>& samples, bool closed,
+                                   const NormalSource& normals,
+                                   TangentMethod tangent = TangentMethod::kForwardDifference);
+
+/// Angle of the rotation from one frame to the next, `acos((trace(Ra^T Rb) - 1) / 2)`, radians.
+double rotationBetween(const Pose& a, const Pose& b);
 
 }  // namespace spacecurve::poses
