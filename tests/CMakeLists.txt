@@ -33,6 +33,7 @@ target_link_libraries(test_fitting PRIVATE ${PCL_SEGMENTATION_LIBRARIES})
 spacecurve_test(test_curves
   curves/test_spline_fitting.cpp
   curves/test_angle_ordering.cpp
+  curves/test_curve_ordering.cpp
   curves/test_curve_sampler.cpp)
 spacecurve_test(test_poses
   poses/test_normal_source.cpp
@@ -41,7 +42,8 @@ spacecurve_test(test_poses
 spacecurve_test(test_planner
   planner/test_paper_method.cpp
   planner/test_seed_table1.cpp
-  planner/test_robust_method.cpp)
+  planner/test_robust_method.cpp
+  planner/test_general_curves.cpp)
 spacecurve_test(test_cli
   cli/test_cli.cpp)
 add_dependencies(test_cli spacecurve_cli)

@@ -209,7 +209,10 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   switch (config.closure) {
     case Closure::kClosed: order.closed = k >= 3; break;
     case Closure::kOpen: order.closed = false; break;
-    default: order.closed = k >= 3 && closing <= config.max_closing_gap * order.median_step;
+    default: {  // ends close by, in steps and against the whole length (a short straight run is open)
+      const double length = std::accumulate(steps.begin(), steps.end(), 0.0);
+      order.closed = k >= 3 && closing <= config.max_closing_gap * order.median_step && closing <= 0.2 * length;
+    }
   }
 
   // Orientation and start.

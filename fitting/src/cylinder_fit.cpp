@@ -117,7 +117,8 @@ Eigen::Vector3d canonical(Eigen::Vector3d d) {
 
 std::string count(std::size_t n) { return std::to_string(n); }
 
-// PCA normals of the sample points from their nearest neighbours within a subsample of the cloud.
+// PCA normals of the sample points from their nearest neighbours within a subsample of the cloud. Returns
+// none when most neighbourhoods are linear (dense samples of a curve, not of a surface).
 Points3 estimateNormals(const Points3& points, const std::vector<std::size_t>& sample, const CylinderFitConfig& config) {
   const auto tree_indices = sampleIndices(points.size(), config.max_normal_tree_points, config.seed + 3);
   Points3 tree_points;
@@ -125,6 +126,7 @@ Points3 estimateNormals(const Points3& points, const std::vector<std::size_t>& s
   for (const std::size_t i : tree_indices) tree_points.push_back(points[i]);
   const KdTree3 tree(tree_points);
   Points3 normals(sample.size(), Eigen::Vector3d::Zero());
+  std::vector<char> linear(sample.size(), 0);
   parallelFor(sample.size(), config.num_threads, [&](std::size_t k) {
     const auto near = tree.nearest(points[sample[k]], static_cast<std::size_t>(config.normal_neighbours));
     if (near.size() < 3) return;
@@ -135,7 +137,9 @@ Points3 estimateNormals(const Points3& points, const std::vector<std::size_t>& s
     for (const auto& nb : near) cov += (tree_points[nb.index] - mean) * (tree_points[nb.index] - mean).transpose();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
     normals[k] = eig.eigenvectors().col(0);
+    linear[k] = eig.eigenvalues()[1] < 0.05 * eig.eigenvalues()[2];
   });
+  if (2 * static_cast<std::size_t>(std::count(linear.begin(), linear.end(), 1)) > sample.size()) return {};
   return normals;
 }
 
@@ -212,16 +216,21 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
   CylinderFitResult result;
   std::vector<Candidate> candidates;
   const bool dense = normals == nullptr && n >= config.dense_points;
-  const bool use_normals = (normals != nullptr || dense) && !planar;
-  const auto scoring =
-      sampleIndices(n, use_normals ? config.max_dense_scoring_points : config.max_scoring_points, config.seed + 1);
+  bool use_normals = (normals != nullptr || dense) && !planar;
+  Points3 sample_normals;
+  auto scoring = sampleIndices(n, use_normals ? config.max_dense_scoring_points : config.max_scoring_points, config.seed + 1);
   if (use_normals) {
-    Points3 sample_normals;
     if (normals) {
       for (const std::size_t i : scoring) sample_normals.push_back((*normals)[i]);
     } else {
       sample_normals = estimateNormals(points, scoring, config);
     }
+    if (sample_normals.empty()) {  // a dense curve: no surface normals; search directions instead
+      use_normals = false;
+      scoring = sampleIndices(n, config.max_scoring_points, config.seed + 1);
+    }
+  }
+  if (use_normals) {
     candidates = detail::pairsWithNormals(points, scoring, sample_normals, config.max_normal_angle_deg * M_PI / 180.0,
                                           limits, 4, result.hypotheses);
   } else {

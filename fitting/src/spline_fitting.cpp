@@ -3,6 +3,9 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
 #include "spacecurve/common/error.h"
 
 namespace spacecurve::fitting {
@@ -133,6 +136,39 @@ Smoothed smoothFor(const Points3& y, const std::vector<double>& h, double lambda
   return out;
 }
 
+// The periodic version: n knots, n segments, every index cyclic; solved by sparse LDL^T.
+Smoothed smoothClosedFor(const Points3& y, const std::vector<double>& h, double lambda) {
+  const std::size_t n = y.size();
+  const auto at = [n](std::size_t i, std::ptrdiff_t d) { return (i + n + static_cast<std::size_t>(d + static_cast<std::ptrdiff_t>(n))) % n; };
+  std::vector<Eigen::Triplet<double>> q_entries, r_entries;
+  for (std::size_t j = 0; j < n; ++j) {  // column j of Q: rows j-1, j, j+1
+    const double hp = h[at(j, -1)], hj = h[j];
+    q_entries.emplace_back(static_cast<int>(at(j, -1)), static_cast<int>(j), 1.0 / hp);
+    q_entries.emplace_back(static_cast<int>(j), static_cast<int>(j), -1.0 / hp - 1.0 / hj);
+    q_entries.emplace_back(static_cast<int>(at(j, 1)), static_cast<int>(j), 1.0 / hj);
+    r_entries.emplace_back(static_cast<int>(j), static_cast<int>(j), (hp + hj) / 3.0);
+    r_entries.emplace_back(static_cast<int>(j), static_cast<int>(at(j, 1)), hj / 6.0);
+    r_entries.emplace_back(static_cast<int>(at(j, 1)), static_cast<int>(j), hj / 6.0);
+  }
+  const int size = static_cast<int>(n);
+  Eigen::SparseMatrix<double> q(size, size), r(size, size);
+  q.setFromTriplets(q_entries.begin(), q_entries.end());
+  r.setFromTriplets(r_entries.begin(), r_entries.end());
+  const Eigen::SparseMatrix<double> a = r + lambda * Eigen::SparseMatrix<double>(q.transpose() * q);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
+  Eigen::MatrixX3d values(size, 3);
+  for (int i = 0; i < size; ++i) values.row(i) = y[static_cast<std::size_t>(i)].transpose();
+  const Eigen::MatrixX3d gamma = solver.solve(Eigen::MatrixX3d(q.transpose() * values));
+  const Eigen::MatrixX3d f = values - lambda * (q * gamma);
+  Smoothed out;
+  for (int i = 0; i < size; ++i) {
+    out.values.push_back(f.row(i).transpose());
+    out.second.push_back(gamma.row(i).transpose());
+    out.deviation = std::max(out.deviation, (f.row(i) - values.row(i)).norm());
+  }
+  return out;
+}
+
 std::vector<double> movingAverageChord(const Points3& points) {
   const std::size_t n = points.size();
   constexpr std::size_t kHalf = 3;
@@ -150,17 +186,25 @@ std::vector<double> movingAverageChord(const Points3& points) {
 
 }  // namespace
 
-curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance, const std::vector<double>* parameter) {
+curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance, const std::vector<double>* parameter,
+                                     bool closed) {
   if (!(tolerance > 0.0)) throw ConfigError("smoothing tolerance must be > 0");
   const std::size_t n = points.size();
-  if (n < 3) throw DataError("a smoothing spline needs at least 3 samples, got " + std::to_string(n));
+  if (n < (closed ? 4u : 3u)) throw DataError("a smoothing spline needs at least 4 samples, got " + std::to_string(n));
   if (parameter && parameter->size() != n) throw ConfigError("smoothing spline: one parameter per sample");
-  std::vector<double> t = parameter ? *parameter : movingAverageChord(points);
+  std::vector<double> t;
+  if (closed) {  // chord length around the loop, the closing chord included
+    t.assign(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) t[i + 1] = t[i] + (points[(i + 1) % n] - points[i]).norm();
+  } else {
+    t = parameter ? *parameter : movingAverageChord(points);
+  }
   const double span = t.back() - t.front();
   if (!(span > 0.0)) throw DataError("smoothing spline: the samples do not advance along a curve");
-  for (std::size_t i = 1; i < n; ++i) t[i] = std::max(t[i], t[i - 1] + 1e-9 * span);  // strictly increasing
-  std::vector<double> h(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) h[i] = t[i + 1] - t[i];
+  for (std::size_t i = 1; i < t.size(); ++i) t[i] = std::max(t[i], t[i - 1] + 1e-9 * span);  // strictly increasing
+  std::vector<double> h(t.size() - 1);
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) h[i] = t[i + 1] - t[i];
+  const auto smooth = [&](double lambda) { return closed ? smoothClosedFor(points, h, lambda) : smoothFor(points, h, lambda); };
   // Largest lambda whose deviation stays within the tolerance. The deviation grows with lambda (0 at
   // lambda = 0, interpolation): find a feasible and an infeasible lambda by decades, then bisect in log.
   const double mean_h = span / static_cast<double>(n - 1);
@@ -168,7 +212,7 @@ curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance, co
   Smoothed best;
   bool found = false;
   for (int k = 0; k < 60; ++k) {
-    Smoothed s = smoothFor(points, h, infeasible);
+    Smoothed s = smooth(infeasible);
     if (s.deviation > tolerance) {
       if (found) break;
       infeasible /= 1e3;  // too smooth already: look lower
@@ -179,10 +223,10 @@ curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance, co
     found = true;
     infeasible *= 10.0;
   }
-  if (!found) return interpolateSpline(points, {Parameterization::kChordLength, false});
+  if (!found) return interpolateSpline(points, {Parameterization::kChordLength, closed});
   for (int k = 0; k < 40 && infeasible / feasible > 1.01; ++k) {
     const double mid = std::sqrt(feasible * infeasible);
-    Smoothed s = smoothFor(points, h, mid);
+    Smoothed s = smooth(mid);
     if (s.deviation <= tolerance) {
       feasible = mid;
       best = std::move(s);
@@ -190,7 +234,7 @@ curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance, co
       infeasible = mid;
     }
   }
-  return fromSecondDerivatives(best.values, std::move(t), best.second, false);
+  return fromSecondDerivatives(best.values, std::move(t), best.second, closed);
 }
 
 Parameterization parseParameterization(const std::string& name) {

@@ -151,8 +151,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   report.smoothing = config.smoothing;
   curves::CubicSpline3 spline;
   if (config.smoothing > 0.0) {
-    if (report.closed) throw ConfigError("--smoothing applies to open curves; this one closes (use --closed no)");
-    spline = fitting::smoothingSpline(targets, config.smoothing, parameter.empty() ? nullptr : &parameter);
+    spline = fitting::smoothingSpline(targets, config.smoothing, parameter.empty() ? nullptr : &parameter, report.closed);
   } else {
     fitting::SplineFittingConfig spline_config;
     spline_config.parameterization = config.parameterization;
@@ -179,15 +178,19 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     estimated = poses::estimatePoses(samples, report.closed, normals, tangent);
     if (!(config.max_angle_deg > 0.0)) break;
     const double limit = config.max_angle_deg * M_PI / 180.0;
-    bool ok = true;
+    std::vector<double> worst(parts.size(), 0.0);  // largest turn / limit in each segment this round
     const std::size_t count = estimated.poses.size();
     for (std::size_t j = 0; j + 1 < count + (report.closed ? 1 : 0); ++j) {
       const double angle = poses::rotationBetween(estimated.poses[j], estimated.poses[(j + 1) % count]);
-      if (angle <= limit) continue;
-      ok = false;
       const std::size_t segment = std::min(samples[j].segment, parts.size() - 1);
-      const int wanted = static_cast<int>(std::ceil(parts[segment] * std::max(1.5, 1.1 * angle / limit)));
-      parts[segment] = std::min(std::max(parts[segment] + 1, wanted), 1000000);
+      worst[segment] = std::max(worst[segment], angle / limit);
+    }
+    bool ok = true;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (worst[i] <= 1.0) continue;
+      ok = false;
+      const int wanted = static_cast<int>(std::ceil(parts[i] * std::max(1.2, 1.05 * worst[i])));
+      parts[i] = std::min(std::max(parts[i] + 1, wanted), 1000000);
     }
     if (ok) break;
   }

@@ -15,7 +15,8 @@ namespace spacecurve::curves {
 /// \brief Options of orderAlongCurve.
 struct CurveOrderingConfig {
   Closure closure = Closure::kAuto;
-  /// With kAuto, the curve is closed when its two ends are at most this many median steps apart.
+  /// With kAuto, the curve is closed when its two ends are at most this many median steps apart (and at
+  /// most a fifth of its length).
   double max_closing_gap = 4.5;
   /// A step longer than this many median neighbour distances separates two curves (gaps up to 4 median
   /// spacings stay inside one curve).

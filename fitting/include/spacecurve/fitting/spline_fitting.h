@@ -41,9 +41,10 @@ curves::CubicSpline3 interpolateSpline(const Points3& points, const SplineFittin
 /// max_i |f(t_i) - y_i| <= tolerance (bisection on lambda, each step one banded Cholesky, O(n)). The
 /// parameter `t` is `parameter` when given (strictly increasing after ordering, e.g.
 /// curves::CurveOrderingResult::parameter), else the chord length of a 7-point moving average of the
-/// samples, which noise does not inflate. Open curves only; needs 3 samples.
-/// \throws DataError for fewer than 3 samples; ConfigError for a tolerance <= 0.
+/// samples, which noise does not inflate. `closed`: periodic (C2 across the closing knot; parameter by
+/// chord length around the loop; sparse LDL^T).
+/// \throws DataError for fewer than 3 (open) or 4 (closed) samples; ConfigError for a tolerance <= 0.
 curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance,
-                                     const std::vector<double>* parameter = nullptr);
+                                     const std::vector<double>* parameter = nullptr, bool closed = false);
 
 }  // namespace spacecurve::fitting

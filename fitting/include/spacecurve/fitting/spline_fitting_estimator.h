@@ -23,7 +23,7 @@ class SplineFitting : public pcl::PCLBase<PointT> {
  public:
   void setClosed(bool closed) { config_.closed = closed; }
   void setParameterization(Parameterization p) { config_.parameterization = p; }
-  /// > 0: a smoothing spline that stays within this distance of every point (open curves only).
+  /// > 0: a smoothing spline that stays within this distance of every point.
   void setSmoothing(double tolerance) { smoothing_ = tolerance; }
 
   curves::CubicSpline3 fit() {
@@ -34,10 +34,7 @@ class SplineFitting : public pcl::PCLBase<PointT> {
       points.emplace_back(p.x, p.y, p.z);
     }
     this->deinitCompute();
-    if (smoothing_ > 0.0) {
-      if (config_.closed) throw ConfigError("SplineFitting: smoothing applies to open curves");
-      return smoothingSpline(points, smoothing_);
-    }
+    if (smoothing_ > 0.0) return smoothingSpline(points, smoothing_, nullptr, config_.closed);
     return interpolateSpline(points, config_);
   }
 
