@@ -25,6 +25,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CGAL 5 REQUIRED)
 
 # One place sets the warnings of every target.
 function(spacecurve_warnings target)
@@ -61,6 +62,7 @@ add_library(spacecurve
   poses/src/tangent.cpp
   poses/src/frame.cpp
   poses/src/pose_estimation.cpp
+  poses/src/surface_normal.cpp
   planner/src/planner.cpp
   planner/src/plan_report_json.cpp
 )
@@ -72,7 +74,7 @@ endforeach()
 target_include_directories(spacecurve SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_compile_definitions(spacecurve PUBLIC ${PCL_DEFINITIONS})
-target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL)
 spacecurve_warnings(spacecurve)
 
 add_subdirectory(tools)

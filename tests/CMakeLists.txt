@@ -38,12 +38,14 @@ spacecurve_test(test_curves
 spacecurve_test(test_poses
   poses/test_normal_source.cpp
   poses/test_frame.cpp
-  poses/test_pose_estimation.cpp)
+  poses/test_pose_estimation.cpp
+  poses/test_surface_normal.cpp)
 spacecurve_test(test_planner
   planner/test_paper_method.cpp
   planner/test_seed_table1.cpp
   planner/test_robust_method.cpp
-  planner/test_general_curves.cpp)
+  planner/test_general_curves.cpp
+  planner/test_surface_method.cpp)
 spacecurve_test(test_cli
   cli/test_cli.cpp)
 add_dependencies(test_cli spacecurve_cli)

@@ -69,6 +69,11 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
       ->check(CLI::Range(0.0, 179.0));
   cmd->add_option("--tangent", o.tangent, "analytic: spline derivative (robust default); difference: eq. 1-2 (paper)")
       ->check(CLI::IsMember({"analytic", "difference"}));
+  cmd->add_option("--normal", o.normal, "z-axis: eq. 3; cylinder: radial from the recovered axis; surface: from --surface-cloud")
+      ->check(CLI::IsMember({"z-axis", "cylinder", "surface"}));
+  cmd->add_option("--surface-cloud", o.surface_cloud, "Dense scan of the workpiece (implies --normal surface)");
+  cmd->add_option("--viewpoint", o.viewpoint, "x,y,z: surface normals point towards it (default: the scan's PCD VIEWPOINT)");
+  cmd->add_flag("--project-to-surface", o.config.project_to_surface, "Move each pose onto the fitted surface");
   addCylinderOptions(cmd, o.cylinder);
   return cmd;
 }
@@ -79,17 +84,24 @@ void runPlan(PlanOptions& o) {
   o.config.parameterization = fitting::parseParameterization(o.parameterization);
   if (!o.order.empty()) o.config.order = planner::parseOrderMethod(o.order);
   if (!o.tangent.empty()) o.config.tangent = poses::parseTangentMethod(o.tangent);
+  if (!o.normal.empty()) o.config.normal = planner::parseNormalKind(o.normal);
+  if (!o.viewpoint.empty()) o.config.surface_normals.viewpoint = parseVector(o.viewpoint, "--viewpoint");
   finishCylinderOptions(o.cylinder);
   o.config.cylinder = o.cylinder.config;
   o.config.validate();
   // Check every output before any work, so that a bad path costs nothing and leaves nothing.
-  if (!o.output.empty()) io::checkOutputPath(o.output, {o.input});
-  if (!o.report.empty()) io::checkOutputPath(o.report, {o.input});
+  if (!o.output.empty()) io::checkOutputPath(o.output, {o.input, o.surface_cloud});
+  if (!o.report.empty()) io::checkOutputPath(o.report, {o.input, o.surface_cloud});
   if (!o.output.empty() && !o.report.empty()) io::checkOutputPath(o.report, {o.output});
 
   io::ReadOptions read_options;
   read_options.columns = splitList(o.columns);
   const io::PointSet input = io::readPoints(o.input, read_options);
+  if (!o.surface_cloud.empty()) {
+    io::PointSet scan = io::readPoints(o.surface_cloud);
+    if (!o.config.surface_normals.viewpoint && scan.viewpoint) o.config.surface_normals.viewpoint = scan.viewpoint;
+    o.config.surface = std::make_shared<const Points3>(std::move(scan.points));
+  }
   const planner::PlanResult result = planner::plan(input, o.config);
 
   std::optional<io::AtomicFile> csv, report;

@@ -20,6 +20,9 @@ struct PlanOptions {
   std::string parameterization = "centripetal";
   std::string order;    ///< empty: the method's default
   std::string tangent;  ///< empty: the method's default
+  std::string normal;   ///< empty: the method's default
+  std::string surface_cloud;
+  std::string viewpoint;
   planner::PlannerConfig config;
   CylinderOptions cylinder;
 };

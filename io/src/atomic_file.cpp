@@ -35,7 +35,7 @@ void checkOutputPath(const std::string& path, const std::vector<std::string>& in
     throw OutputError(path + ": folder '" + folder.string() + "' does not exist; expected an existing folder");
   if (fs::is_directory(path, ec)) throw OutputError(path + ": is a folder; expected a file name");
   for (const auto& input : inputs)
-    if (sameFile(path, input))
+    if (!input.empty() && sameFile(path, input))
       throw OutputError(path + ": is the input file; an output must not overwrite an input");
 }
 

@@ -84,8 +84,12 @@ std::string reportToJson(const PlanReport& r) {
   j["median_frame_rotation_deg"] = r.median_frame_rotation_deg;
   j["tangent"] = r.tangent;
   j["normal"] = r.normal;
+  if (r.normal == "surface") {
+    j["surface_points"] = r.surface_points;
+    j["max_projection"] = r.max_projection;
+  }
   j["max_tangent_correction_deg"] = r.max_tangent_correction_deg;
-  if (r.method == Method::kRobust) {
+  if (r.method == Method::kRobust && r.normal == "cylinder") {
     j["normal_vs_eq3_max_deg"] = r.max_normal_difference_deg;
     j["normal_vs_eq3_median_deg"] = r.median_normal_difference_deg;
   }

@@ -19,6 +19,17 @@ Method parseMethod(const std::string& name) {
 
 const char* toString(Method m) { return m == Method::kPaper ? "paper" : "robust"; }
 
+NormalKind parseNormalKind(const std::string& name) {
+  if (name == "z-axis") return NormalKind::kZAxis;
+  if (name == "cylinder") return NormalKind::kCylinder;
+  if (name == "surface") return NormalKind::kSurface;
+  throw ConfigError("normal '" + name + "': expected z-axis, cylinder or surface");
+}
+
+const char* toString(NormalKind k) {
+  return k == NormalKind::kZAxis ? "z-axis" : k == NormalKind::kCylinder ? "cylinder" : "surface";
+}
+
 OrderMethod parseOrderMethod(const std::string& name) {
   if (name == "general") return OrderMethod::kGeneral;
   if (name == "angle") return OrderMethod::kAngle;
@@ -31,6 +42,11 @@ void PlannerConfig::validate() const {
   sampling.validate();
   if (smoothing < 0.0) throw ConfigError("smoothing must be >= 0 (0: interpolate)");
   if (max_angle_deg < 0.0 || max_angle_deg >= 180.0) throw ConfigError("max angle must be in [0, 180) degrees");
+  if (normalKind() == NormalKind::kSurface && !surface) throw ConfigError("--normal surface needs --surface-cloud");
+  if (normalKind() == NormalKind::kCylinder && method == Method::kPaper)
+    throw ConfigError("--normal cylinder needs the recovered axis of --method robust");
+  if (project_to_surface && normalKind() != NormalKind::kSurface)
+    throw ConfigError("--project-to-surface needs --normal surface");
   if (!(outliers.max_sigmas > 0.0)) throw ConfigError("outlier sigmas must be > 0");
   if (duplicates.radius < 0.0) throw ConfigError("merge radius must be >= 0 (0 = automatic)");
   if (!(duplicates.spacing_fraction > 0.0)) throw ConfigError("merge spacing fraction must be > 0");
@@ -64,6 +80,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   // kRobust: off the recovered cylinder's surface.
   std::vector<std::size_t> kept;
   Axis axis = Axis::z();
+  const bool has_axis = config.normalKind() != NormalKind::kSurface;
   if (config.method == Method::kPaper) {
     const filters::RadialOutlierResult radial = filters::findRadialOutliers(input.points, config.outliers);
     report.outlier_rule = config.outliers;
@@ -75,6 +92,10 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
                                  std::abs(radial.radius[i] - radial.median_radius) / radial.sigma});
     kept = radial.inliers;
     axis = config.outliers.axis;
+  } else if (config.normalKind() == NormalKind::kSurface) {
+    // Any surface: no axis to recover; the targets are kept as measured (duplicates still merge).
+    kept.resize(input.points.size());
+    for (std::size_t i = 0; i < kept.size(); ++i) kept[i] = i;
   } else {
     const fitting::CylinderFitResult fit = fitting::fitCylinder(input.points, nullptr, config.cylinder);
     report.cylinder = fit.model;
@@ -131,7 +152,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     curves::CurveOrderingConfig ordering;
     ordering.closure = config.closure;
     ordering.keep_largest = config.largest_curve;
-    ordering.axis = axis;
+    if (has_axis) ordering.axis = axis;
     const curves::CurveOrderingResult order = curves::orderAlongCurve(merged.points, ordering);
     report.closed = order.order.closed;
     report.largest_gap = order.order.largest_gap;
@@ -163,9 +184,16 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   // Sampling, tangents, normals, frames: eq. (1)-(5). kRobust departs from eq. (3) (b is radial from the
   // recovered axis) and from eq. (1)-(2) (k is the spline's derivative).
   const poses::ZAxisNormal z_normals;
-  const poses::AxisNormal axis_normals(axis);
+  const poses::CylinderNormal axis_normals(axis);
+  std::unique_ptr<poses::SurfaceNormal> surface_normals;
+  if (config.normalKind() == NormalKind::kSurface) {
+    surface_normals = std::make_unique<poses::SurfaceNormal>(*config.surface, config.surface_normals);
+    report.surface_points = config.surface->size();
+  }
   const poses::NormalSource& normals =
-      config.method == Method::kPaper ? static_cast<const poses::NormalSource&>(z_normals) : axis_normals;
+      config.normalKind() == NormalKind::kZAxis      ? static_cast<const poses::NormalSource&>(z_normals)
+      : config.normalKind() == NormalKind::kCylinder ? static_cast<const poses::NormalSource&>(axis_normals)
+                                                     : static_cast<const poses::NormalSource&>(*surface_normals);
   const poses::TangentMethod tangent = config.tangentMethod();
   report.sampling = config.sampling;
   report.max_angle_deg = config.max_angle_deg;
@@ -175,6 +203,16 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   poses::PoseEstimationResult estimated;
   for (int round = 0; round < 24; ++round) {  // refine where consecutive frames turn too far
     samples = curves::sampleParts(spline, parts, arc_steps);
+    if (config.project_to_surface) {  // onto the fitted surface: the report gives the largest move
+      Points3 positions;
+      for (const auto& sample : samples) positions.push_back(sample.p);
+      const auto estimates = surface_normals->estimate(positions);
+      report.max_projection = 0.0;
+      for (std::size_t j = 0; j < samples.size(); ++j) {
+        report.max_projection = std::max(report.max_projection, (estimates[j].projected - samples[j].p).norm());
+        samples[j].p = estimates[j].projected;
+      }
+    }
     estimated = poses::estimatePoses(samples, report.closed, normals, tangent);
     if (!(config.max_angle_deg > 0.0)) break;
     const double limit = config.max_angle_deg * M_PI / 180.0;
@@ -213,7 +251,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
                      rotations.end());
     report.median_frame_rotation_deg = rotations[rotations.size() / 2];
   }
-  if (config.method == Method::kRobust) {
+  if (config.method == Method::kRobust && config.normalKind() == NormalKind::kCylinder) {
     std::vector<double> differences;
     for (const auto& pose : estimated.poses)
       differences.push_back(std::acos(std::clamp(pose.b().dot(z_normals.normalAt(pose.position())), -1.0, 1.0)) *

@@ -20,13 +20,13 @@ Eigen::Vector3d ZAxisNormal::normalAt(const Eigen::Vector3d& p) const {
   return unitOrThrow(Eigen::Vector3d(p.x(), p.y(), 0.0), p);
 }
 
-AxisNormal::AxisNormal(const Axis& axis) : axis_(axis) {
+CylinderNormal::CylinderNormal(const Axis& axis) : axis_(axis) {
   const double norm = axis_.direction.norm();
   if (!(norm > 0.0) || !std::isfinite(norm)) throw ConfigError("axis normal: axis direction is zero");
   axis_.direction /= norm;
 }
 
-Eigen::Vector3d AxisNormal::normalAt(const Eigen::Vector3d& p) const {
+Eigen::Vector3d CylinderNormal::normalAt(const Eigen::Vector3d& p) const {
   // Departs from eq. (3): the projection is onto the plane perpendicular to the recovered axis.
   const Eigen::Vector3d v = p - axis_.point;
   return unitOrThrow(v - v.dot(axis_.direction) * axis_.direction, p);

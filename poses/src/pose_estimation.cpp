@@ -35,10 +35,11 @@ PoseEstimationResult estimatePoses(const std::vector<curves::CurveSample>& sampl
   } else {  // departs from eq. (1)-(2): the exact derivative, so k does not depend on the step
     for (const auto& sample : samples) tangents.push_back(sample.d);
   }
+  const Points3 b = normals.normalsAt(positions);
   result.poses.reserve(samples.size());
   double max_correction = 0.0;
   for (std::size_t j = 0; j < samples.size(); ++j) {
-    const Frame frame = frameFromTangentAndNormal(tangents[j], normals.normalAt(positions[j]));
+    const Frame frame = frameFromTangentAndNormal(tangents[j], b[j]);
     max_correction = std::max(max_correction, frame.tangent_correction);
     Pose pose;
     pose.world_T_tool.linear() = frame.rotation;

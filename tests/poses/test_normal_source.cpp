@@ -15,16 +15,16 @@ TEST(ZAxisNormal, IsTheNormalisedXoyProjection) {
   EXPECT_EQ(normals.name(), "z-axis");
 }
 
-TEST(AxisNormal, IsRadialFromATiltedAxisAndMatchesZAxisOnZ) {
+TEST(CylinderNormal, IsRadialFromATiltedAxisAndMatchesZAxisOnZ) {
   const Axis axis{{1, 2, 3}, Eigen::Vector3d(1, 1, 1)};
-  const AxisNormal normals(axis);
+  const CylinderNormal normals(axis);
   const Eigen::Vector3d d = Eigen::Vector3d(1, 1, 1).normalized();
   const Eigen::Vector3d radial = d.unitOrthogonal();
   const Eigen::Vector3d p = axis.point + 7.5 * d + 20.0 * radial;
   EXPECT_LT((normals.normalAt(p) - radial).norm(), 1e-14);
-  const AxisNormal on_z(Axis::z());
+  const CylinderNormal on_z(Axis::z());
   EXPECT_LT((on_z.normalAt({3, 4, 7}) - ZAxisNormal().normalAt({3, 4, 7})).norm(), 1e-15);
-  EXPECT_THROW(AxisNormal(Axis{{0, 0, 0}, {0, 0, 0}}), ConfigError);
+  EXPECT_THROW(CylinderNormal(Axis{{0, 0, 0}, {0, 0, 0}}), ConfigError);
 }
 
 }  // namespace

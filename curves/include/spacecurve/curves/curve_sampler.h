@@ -52,3 +52,27 @@ double largestChordDeviation(const CubicSpline3& spline, const std::vector<Curve
 std::vector<CurveSample> sampleSubdivisions(const CubicSpline3& spline, int subdivisions);
 
 }  // namespace spacecurve::curves
+
+namespace spacecurve::curves {
+
+/// \brief The sampling rules as an object: `CurveSampler(config).sample(spline)` applies
+/// partsPerSegment and sampleParts (equal parameter steps for the paper's subdivisions alone, equal arc
+/// length otherwise). The frame-angle rule needs the frames and lives in planner::plan.
+/// \code
+///   spacecurve::curves::SamplingConfig rules;
+///   rules.chord_tolerance = 0.01;
+///   auto samples = spacecurve::curves::CurveSampler(rules).sample(spline);
+/// \endcode
+class CurveSampler {
+ public:
+  explicit CurveSampler(const SamplingConfig& config = {}) : config_(config) { config_.validate(); }
+  std::vector<CurveSample> sample(const CubicSpline3& spline) const {
+    return sampleParts(spline, partsPerSegment(spline, config_), !config_.paperSteps());
+  }
+  const SamplingConfig& config() const { return config_; }
+
+ private:
+  SamplingConfig config_;
+};
+
+}  // namespace spacecurve::curves

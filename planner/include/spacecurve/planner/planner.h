@@ -3,6 +3,7 @@
 /// \brief The whole pipeline, from read points to poses, composed from the stages' own functions.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "spacecurve/io/point_set.h"
 #include "spacecurve/poses/pose.h"
 #include "spacecurve/poses/pose_estimation.h"
+#include "spacecurve/poses/surface_normal.h"
 
 namespace spacecurve::planner {
 
@@ -24,6 +26,11 @@ namespace spacecurve::planner {
 enum class Method { kRobust, kPaper };
 Method parseMethod(const std::string& name);
 const char* toString(Method m);
+
+/// Where the pose normal `b` comes from: eq. (3) (z axis), the recovered cylinder, or a surface scan.
+enum class NormalKind { kZAxis, kCylinder, kSurface };
+NormalKind parseNormalKind(const std::string& name);  ///< `z-axis`, `cylinder` or `surface`
+const char* toString(NormalKind k);
 
 /// How targets are ordered: along the curve (curves::orderAlongCurve) or by angle about the axis.
 enum class OrderMethod { kGeneral, kAngle };
@@ -45,8 +52,18 @@ struct PlannerConfig {
   curves::SamplingConfig sampling;         ///< subdivisions (the paper's 10), step, chord tolerance
   double max_angle_deg = 0.0;              ///< > 0: consecutive frames turn by at most this (degrees)
   std::optional<poses::TangentMethod> tangent;  ///< default: forward difference for kPaper, analytic else
+  /// Default: kZAxis for kPaper, kCylinder for kRobust; kSurface when a surface scan is given.
+  std::optional<NormalKind> normal;
+  std::shared_ptr<const Points3> surface;   ///< the workpiece's dense scan, for kSurface
+  poses::SurfaceNormalConfig surface_normals;  ///< including the viewpoint (out of the material)
+  bool project_to_surface = false;          ///< kSurface: move each pose onto the fitted surface
   std::size_t min_targets = 4;             ///< fewer distinct targets after cleaning is an error
 
+  NormalKind normalKind() const {
+    if (normal) return *normal;
+    if (surface) return NormalKind::kSurface;
+    return method == Method::kPaper ? NormalKind::kZAxis : NormalKind::kCylinder;
+  }
   OrderMethod orderMethod() const { return order.value_or(method == Method::kPaper ? OrderMethod::kAngle : OrderMethod::kGeneral); }
   poses::TangentMethod tangentMethod() const {
     return tangent.value_or(method == Method::kPaper ? poses::TangentMethod::kForwardDifference
@@ -99,6 +116,8 @@ struct PlanReport {
   double max_frame_rotation_deg = 0.0, median_frame_rotation_deg = 0.0;  ///< between consecutive poses
   std::string tangent = "forward-difference";
   std::string normal = "z-axis";
+  std::size_t surface_points = 0;         ///< kSurface: points of the scan
+  double max_projection = 0.0;            ///< kSurface with project_to_surface: the largest move
   double max_tangent_correction_deg = 0.0;
 };
 

@@ -18,6 +18,14 @@ class NormalSource {
   virtual Eigen::Vector3d normalAt(const Eigen::Vector3d& p) const = 0;
   /// A short name for reports: `z-axis`, `cylinder`, `surface`.
   virtual std::string name() const = 0;
+  /// The normals at many points along a curve, in travel order. Sources whose sign must be made
+  /// consistent along the curve (SurfaceNormal) override it; the default calls normalAt for each.
+  virtual Points3 normalsAt(const Points3& positions) const {
+    Points3 out;
+    out.reserve(positions.size());
+    for (const auto& p : positions) out.push_back(normalAt(p));
+    return out;
+  }
 };
 
 /// \brief eq. (3): project `p` onto the XOY plane; the vector from the origin to the projection,
@@ -30,9 +38,9 @@ class ZAxisNormal final : public NormalSource {
 
 /// \brief The radial direction from an arbitrary axis (a recovered cylinder's): the component of
 /// `p - axis.point` perpendicular to `axis.direction`, normalised. With Axis::z() it equals ZAxisNormal.
-class AxisNormal final : public NormalSource {
+class CylinderNormal final : public NormalSource {
  public:
-  explicit AxisNormal(const Axis& axis);
+  explicit CylinderNormal(const Axis& axis);
   Eigen::Vector3d normalAt(const Eigen::Vector3d& p) const override;
   std::string name() const override { return "cylinder"; }
 

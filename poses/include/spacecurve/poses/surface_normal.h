@@ -1,0 +1,71 @@
+#pragma once
+/// \file surface_normal.h
+/// \brief The projection normal generalised to any surface: normals from a dense scan of the workpiece,
+/// by local jet fitting (CGAL's Monge_via_jet_fitting), oriented consistently along the curve.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "spacecurve/common/types.h"
+#include "spacecurve/poses/normal_source.h"
+
+namespace spacecurve::poses {
+
+/// \brief Options of SurfaceNormal.
+struct SurfaceNormalConfig {
+  /// Neighbourhood sizes tried at each point (nearest surface points). The largest whose jet fits as
+  /// well as the best (noise estimate, rms over the degrees of freedom left, within `residual_factor` of
+  /// the smallest) is used: large where the surface is flat and noisy, small where it curves or ends.
+  std::vector<int> neighbourhoods{32, 64, 128, 192};
+  double residual_factor = 1.5;
+  int jet_degree = 2;
+  /// Out of the material: normals point towards this point when set (a scanner's viewpoint); otherwise
+  /// CGAL's mst_orient_normals makes them consistent over the curve's surface points, and the normal at
+  /// the highest point (largest z) points up.
+  std::optional<Eigen::Vector3d> viewpoint;
+  int orientation_neighbours = 12;  ///< k of the orientation graph
+  int num_threads = 0;
+};
+
+/// \brief One estimate: the normal, the nearest surface point and the fitted surface point.
+struct SurfaceEstimate {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d nearest = Eigen::Vector3d::Zero();   ///< nearest point of the scan
+  Eigen::Vector3d projected = Eigen::Vector3d::Zero(); ///< the query moved onto the fitted surface
+  double residual = 0.0;                               ///< rms distance of the neighbours to the jet
+  int neighbours = 0;                                  ///< neighbourhood size used
+};
+
+/// \brief Normals of a dense surface scan at curve points, by CGAL jet fitting on the neighbourhoods the
+/// curve touches (never the whole cloud).
+/// \details For each query: the nearest scan point and its k nearest neighbours; neighbours farther from
+/// the PCA plane of the closest 16 than half their radius are dropped (the other face of a thin part,
+/// gross outliers); a degree-2 jet (Monge form) is fitted; the residual picks k. CGAL types stay in the
+/// implementation.
+/// \code
+///   spacecurve::poses::SurfaceNormal normals(scan_points, {});
+///   spacecurve::Points3 b = normals.normalsAt(curve_points);   // consistent along the curve
+/// \endcode
+class SurfaceNormal final : public NormalSource {
+ public:
+  /// \throws DataError for a scan of fewer than 24 points.
+  SurfaceNormal(const Points3& surface, const SurfaceNormalConfig& config = {});
+  ~SurfaceNormal() override;
+  SurfaceNormal(const SurfaceNormal&) = delete;
+  SurfaceNormal& operator=(const SurfaceNormal&) = delete;
+
+  /// One point alone: oriented to the viewpoint if set, else by the sign of the jet's frame (arbitrary).
+  Eigen::Vector3d normalAt(const Eigen::Vector3d& p) const override;
+  Points3 normalsAt(const Points3& positions) const override;
+  std::string name() const override { return "surface"; }
+
+  /// The full estimates for a curve, oriented as normalsAt.
+  std::vector<SurfaceEstimate> estimate(const Points3& positions) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace spacecurve::poses

@@ -1,0 +1,163 @@
+// SurfaceNormal: CGAL jet fitting (Monge form) and MST orientation; the only translation unit with CGAL.
+#include "spacecurve/poses/surface_normal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
+
+#define CGAL_EIGEN3_ENABLED 1
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/mst_orient_normals.h>
+#include <CGAL/property_map.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "spacecurve/common/error.h"
+#include "spacecurve/common/kd_tree.h"
+#include "spacecurve/common/parallel.h"
+
+namespace spacecurve::poses {
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<double>;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Monge = CGAL::Monge_via_jet_fitting<Kernel>;
+
+Eigen::Vector3d toEigen(const Vector& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d toEigen(const Point& p) { return {p.x(), p.y(), p.z()}; }
+
+}  // namespace
+
+struct SurfaceNormal::Impl {
+  Impl(const Points3& surface, const SurfaceNormalConfig& c) : points(surface), config(c), tree(points) {}
+  Points3 points;  // a copy, so the tree's points outlive the caller's
+  SurfaceNormalConfig config;
+  KdTree3 tree;
+
+  SurfaceEstimate one(const Eigen::Vector3d& query) const;
+};
+
+SurfaceEstimate SurfaceNormal::Impl::one(const Eigen::Vector3d& query) const {
+  SurfaceEstimate out;
+  const int largest = *std::max_element(config.neighbourhoods.begin(), config.neighbourhoods.end());
+  const auto nearest = tree.nearest(query, 1);
+  out.nearest = points[nearest[0].index];
+  const auto around = tree.nearest(out.nearest, static_cast<std::size_t>(largest));
+  // One sheet only: drop neighbours far off the PCA plane of the closest 16 (relative to their radius).
+  const std::size_t core = std::min<std::size_t>(16, around.size());
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < core; ++k) mean += points[around[k].index];
+  mean /= static_cast<double>(core);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 0; k < core; ++k) cov += (points[around[k].index] - mean) * (points[around[k].index] - mean).transpose();
+  const Eigen::Vector3d plane = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors().col(0);
+  const double reach = 0.5 * around[core - 1].distance;
+  std::vector<Point> sheet;
+  sheet.reserve(around.size());
+  for (const auto& n : around) {
+    const Eigen::Vector3d& p = points[n.index];
+    if (std::abs((p - mean).dot(plane)) <= reach) sheet.emplace_back(p.x(), p.y(), p.z());
+  }
+  // Jets over growing neighbourhoods; the first point is where the Monge form is computed.
+  struct Fit {
+    Eigen::Vector3d normal, origin, d1, d2;
+    double k1, k2, residual;
+    int k;
+  };
+  std::vector<Fit> fits;
+  const std::size_t needed = static_cast<std::size_t>((config.jet_degree + 1) * (config.jet_degree + 2) / 2) + 2;
+  const auto fit = [&](const std::vector<Point>& pts, std::size_t use, std::vector<double>* residuals) {
+    Monge monge;
+    const Monge::Monge_form form = monge(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(use),
+                                         static_cast<std::size_t>(config.jet_degree), 2);
+    const Eigen::Vector3d n = toEigen(form.normal_direction()).normalized();
+    const Eigen::Vector3d origin = toEigen(form.origin());
+    // Residuals: distances of the neighbours to the quadric z = (k1 x^2 + k2 y^2) / 2 of the Monge frame;
+    // the noise estimate divides by the degrees of freedom left (6 parameters per quadric).
+    const Eigen::Vector3d d1 = toEigen(form.maximal_principal_direction()), d2 = toEigen(form.minimal_principal_direction());
+    const double k1 = form.principal_curvatures(0), k2 = form.principal_curvatures(1);
+    double sse = 0.0;
+    for (std::size_t i = 0; i < use; ++i) {
+      const Eigen::Vector3d v = toEigen(pts[i]) - origin;
+      const double x = v.dot(d1), y = v.dot(d2), z = v.dot(n);
+      const double e = z - 0.5 * (k1 * x * x + k2 * y * y);
+      sse += e * e;
+      if (residuals) residuals->push_back(std::abs(e));
+    }
+    return Fit{n, origin, d1, d2, k1, k2, std::sqrt(sse / static_cast<double>(use - 6)), static_cast<int>(use)};
+  };
+  for (const int k : config.neighbourhoods) {
+    const std::size_t use = std::min<std::size_t>(static_cast<std::size_t>(k), sheet.size());
+    if (use < needed || (!fits.empty() && fits.back().k == static_cast<int>(use))) continue;
+    fits.push_back(fit(sheet, use, nullptr));
+  }
+  if (fits.empty()) throw DataError("surface normal: fewer than " + std::to_string(needed) + " scan points near (" +
+                                    std::to_string(query.x()) + ", " + std::to_string(query.y()) + ", " +
+                                    std::to_string(query.z()) + ")");
+  const double best = std::min_element(fits.begin(), fits.end(), [](const Fit& a, const Fit& b) { return a.residual < b.residual; })->residual;
+  const Fit* chosen = &fits.front();
+  for (const Fit& f : fits)
+    if (f.residual <= config.residual_factor * best + 1e-15) chosen = &f;  // the largest that fits as well
+  // One robust pass: refit without the neighbours farther than 3 noise sigmas from the chosen jet.
+  std::vector<double> residuals;
+  Fit final_fit = fit(sheet, static_cast<std::size_t>(chosen->k), &residuals);
+  std::vector<Point> inliers{sheet.front()};
+  for (std::size_t i = 1; i < residuals.size(); ++i)
+    if (residuals[i] <= 3.0 * chosen->residual) inliers.push_back(sheet[i]);
+  if (inliers.size() >= needed && inliers.size() < residuals.size()) final_fit = fit(inliers, inliers.size(), nullptr);
+  // The normal where the query projects onto the quadric, not at the fit's origin (the nearest scan point
+  // can be a spacing away): the gradient of z = (k1 x^2 + k2 y^2) / 2 at the query's (x, y).
+  const Eigen::Vector3d v = query - final_fit.origin;
+  const double x = v.dot(final_fit.d1), y = v.dot(final_fit.d2);
+  out.normal = (final_fit.normal - final_fit.k1 * x * final_fit.d1 - final_fit.k2 * y * final_fit.d2).normalized();
+  out.residual = final_fit.residual;
+  out.neighbours = final_fit.k;
+  chosen = &final_fit;
+  out.projected = final_fit.origin + x * final_fit.d1 + y * final_fit.d2 +
+                  0.5 * (final_fit.k1 * x * x + final_fit.k2 * y * y) * final_fit.normal;
+  if (config.viewpoint && out.normal.dot(*config.viewpoint - out.nearest) < 0.0) out.normal = -out.normal;
+  return out;
+}
+
+SurfaceNormal::SurfaceNormal(const Points3& surface, const SurfaceNormalConfig& config) {
+  if (surface.size() < 24) throw DataError("a surface scan needs at least 24 points, got " + std::to_string(surface.size()));
+  if (config.neighbourhoods.empty()) throw ConfigError("surface normal: no neighbourhood sizes");
+  impl_ = std::make_unique<Impl>(surface, config);
+}
+
+SurfaceNormal::~SurfaceNormal() = default;
+
+Eigen::Vector3d SurfaceNormal::normalAt(const Eigen::Vector3d& p) const { return impl_->one(p).normal; }
+
+std::vector<SurfaceEstimate> SurfaceNormal::estimate(const Points3& positions) const {
+  std::vector<SurfaceEstimate> out(positions.size());
+  parallelFor(positions.size(), impl_->config.num_threads, [&](std::size_t j) { out[j] = impl_->one(positions[j]); });
+  if (impl_->config.viewpoint || out.size() < 2) return out;
+  // No viewpoint: CGAL's minimum-spanning-tree orientation over the curve's surface points (it reorders
+  // the range, so each entry carries its index).
+  using Tagged = std::tuple<Point, Vector, std::size_t>;
+  std::vector<Tagged> tagged;
+  tagged.reserve(out.size());
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    const auto& e = out[j];
+    tagged.emplace_back(Point(e.nearest.x(), e.nearest.y(), e.nearest.z()),
+                        Vector(e.normal.x(), e.normal.y(), e.normal.z()), j);
+  }
+  const int k = std::min<int>(impl_->config.orientation_neighbours, static_cast<int>(out.size()) - 1);
+  CGAL::mst_orient_normals(tagged, static_cast<unsigned int>(std::max(k, 2)),
+                           CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Tagged>())
+                               .normal_map(CGAL::Nth_of_tuple_property_map<1, Tagged>()));
+  for (const auto& [point, normal, j] : tagged) out[j].normal = toEigen(normal).normalized();
+  return out;
+}
+
+Points3 SurfaceNormal::normalsAt(const Points3& positions) const {
+  Points3 normals;
+  for (const auto& e : estimate(positions)) normals.push_back(e.normal);
+  return normals;
+}
+
+}  // namespace spacecurve::poses
