@@ -2,6 +2,7 @@
 #include "spacecurve/poses/surface_normal.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <tuple>
 #include <utility>
@@ -29,6 +30,37 @@ using Monge = CGAL::Monge_via_jet_fitting<Kernel>;
 Eigen::Vector3d toEigen(const Vector& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d toEigen(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
+// Noise estimate of a least-squares quadric z = f(x, y) through the first `use` points, in their PCA frame
+// centred on the first: sqrt(SSE / (use - 6)).
+double quadricNoise(const std::vector<Point>& pts, std::size_t use) {
+  const Eigen::Vector3d centre = toEigen(pts[0]);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < use; ++i) mean += toEigen(pts[i]);
+  mean /= static_cast<double>(use);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < use; ++i) cov += (toEigen(pts[i]) - mean) * (toEigen(pts[i]) - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Eigen::Vector3d n = eig.eigenvectors().col(0), u = eig.eigenvectors().col(2), v = eig.eigenvectors().col(1);
+  const double scale = std::sqrt(std::max(eig.eigenvalues()[2], 1e-300) / static_cast<double>(use));
+  using Vector6 = Eigen::Matrix<double, 6, 1>;
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Vector6 atz = Vector6::Zero();
+  std::vector<Vector6> rows(use);
+  std::vector<double> zs(use);
+  for (std::size_t i = 0; i < use; ++i) {
+    const Eigen::Vector3d d = toEigen(pts[i]) - centre;
+    const double x = d.dot(u) / scale, y = d.dot(v) / scale;
+    rows[i] << 1.0, x, y, x * x, x * y, y * y;
+    zs[i] = d.dot(n);
+    ata += rows[i] * rows[i].transpose();
+    atz += rows[i] * zs[i];
+  }
+  const Vector6 beta = ata.ldlt().solve(atz);
+  double sse = 0.0;
+  for (std::size_t i = 0; i < use; ++i) sse += std::pow(zs[i] - rows[i].dot(beta), 2);
+  return std::sqrt(sse / static_cast<double>(use - 6));
+}
+
 }  // namespace
 
 struct SurfaceNormal::Impl {
@@ -46,8 +78,9 @@ SurfaceEstimate SurfaceNormal::Impl::one(const Eigen::Vector3d& query) const {
   const auto nearest = tree.nearest(query, 1);
   out.nearest = points[nearest[0].index];
   const auto around = tree.nearest(out.nearest, static_cast<std::size_t>(largest));
-  // One sheet only: drop neighbours far off the PCA plane of the closest 16 (relative to their radius).
-  const std::size_t core = std::min<std::size_t>(16, around.size());
+  // One sheet only: drop neighbours far off the PCA plane of the closest 64 (half their radius away: the
+  // other face of a thin part, gross outliers).
+  const std::size_t core = std::min<std::size_t>(64, around.size());
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < core; ++k) mean += points[around[k].index];
   mean /= static_cast<double>(core);
@@ -67,7 +100,6 @@ SurfaceEstimate SurfaceNormal::Impl::one(const Eigen::Vector3d& query) const {
     double k1, k2, residual;
     int k;
   };
-  std::vector<Fit> fits;
   const std::size_t needed = static_cast<std::size_t>((config.jet_degree + 1) * (config.jet_degree + 2) / 2) + 2;
   const auto fit = [&](const std::vector<Point>& pts, std::size_t use, std::vector<double>* residuals) {
     Monge monge;
@@ -89,24 +121,29 @@ SurfaceEstimate SurfaceNormal::Impl::one(const Eigen::Vector3d& query) const {
     }
     return Fit{n, origin, d1, d2, k1, k2, std::sqrt(sse / static_cast<double>(use - 6)), static_cast<int>(use)};
   };
+  // Choosing k by a cheap quadric least-squares fit of each size (CGAL's jet is then fitted once).
+  std::vector<std::pair<int, double>> trials;  // size, noise estimate
   for (const int k : config.neighbourhoods) {
     const std::size_t use = std::min<std::size_t>(static_cast<std::size_t>(k), sheet.size());
-    if (use < needed || (!fits.empty() && fits.back().k == static_cast<int>(use))) continue;
-    fits.push_back(fit(sheet, use, nullptr));
+    if (use < needed || (!trials.empty() && trials.back().first == static_cast<int>(use))) continue;
+    trials.push_back({static_cast<int>(use), quadricNoise(sheet, use)});
   }
-  if (fits.empty()) throw DataError("surface normal: fewer than " + std::to_string(needed) + " scan points near (" +
+  if (trials.empty()) throw DataError("surface normal: fewer than " + std::to_string(needed) + " scan points near (" +
                                     std::to_string(query.x()) + ", " + std::to_string(query.y()) + ", " +
                                     std::to_string(query.z()) + ")");
-  const double best = std::min_element(fits.begin(), fits.end(), [](const Fit& a, const Fit& b) { return a.residual < b.residual; })->residual;
-  const Fit* chosen = &fits.front();
-  for (const Fit& f : fits)
-    if (f.residual <= config.residual_factor * best + 1e-15) chosen = &f;  // the largest that fits as well
-  // One robust pass: refit without the neighbours farther than 3 noise sigmas from the chosen jet.
+  // The largest size that fits as well as the best: within `residual_factor` of the smallest noise
+  // estimate, each estimate allowed its own sampling spread (relative sigma 1 / sqrt(2 (k - 6))) x 4.
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [k, noise] : trials) best = std::min(best, noise * (1.0 + 4.0 / std::sqrt(2.0 * (k - 6))));
+  int chosen_k = trials.front().first;
+  for (const auto& [k, noise] : trials)
+    if (noise <= config.residual_factor * best + 1e-15) chosen_k = k;
+  // CGAL's jet at that size, then one robust pass without the neighbours beyond 3 noise sigmas.
   std::vector<double> residuals;
-  Fit final_fit = fit(sheet, static_cast<std::size_t>(chosen->k), &residuals);
+  Fit final_fit = fit(sheet, static_cast<std::size_t>(chosen_k), &residuals);
   std::vector<Point> inliers{sheet.front()};
   for (std::size_t i = 1; i < residuals.size(); ++i)
-    if (residuals[i] <= 3.0 * chosen->residual) inliers.push_back(sheet[i]);
+    if (residuals[i] <= 3.0 * final_fit.residual) inliers.push_back(sheet[i]);
   if (inliers.size() >= needed && inliers.size() < residuals.size()) final_fit = fit(inliers, inliers.size(), nullptr);
   // The normal where the query projects onto the quadric, not at the fit's origin (the nearest scan point
   // can be a spacing away): the gradient of z = (k1 x^2 + k2 y^2) / 2 at the query's (x, y).
@@ -115,7 +152,6 @@ SurfaceEstimate SurfaceNormal::Impl::one(const Eigen::Vector3d& query) const {
   out.normal = (final_fit.normal - final_fit.k1 * x * final_fit.d1 - final_fit.k2 * y * final_fit.d2).normalized();
   out.residual = final_fit.residual;
   out.neighbours = final_fit.k;
-  chosen = &final_fit;
   out.projected = final_fit.origin + x * final_fit.d1 + y * final_fit.d2 +
                   0.5 * (final_fit.k1 * x * x + final_fit.k2 * y * y) * final_fit.normal;
   if (config.viewpoint && out.normal.dot(*config.viewpoint - out.nearest) < 0.0) out.normal = -out.normal;

@@ -150,10 +150,18 @@ TEST(SurfaceNormal, ThinPlateScannedFromBothSidesWithHolesAndOutliers) {
   for (int i = 0; i < 4000; ++i) scan.emplace_back(xy(rng), xy(rng), -20 + 40 * unit(rng));
   Points3 curve;
   for (int i = 0; i < 300; ++i) curve.emplace_back(30 * std::cos(2 * M_PI * i / 300), 30 * std::sin(2 * M_PI * i / 300), 1.5);
+  // The curve crosses the hole at (-25, 10): there the normals come from its rim, a few degrees off, but
+  // never from the other face (which would be the plate's bottom, pointing down or tilted wildly).
   SurfaceNormalConfig config;
   config.viewpoint = Eigen::Vector3d(0, 0, 300);
-  for (const auto& n : SurfaceNormal(scan, config).normalsAt(curve)) EXPECT_LT(angleDeg(n, Eigen::Vector3d::UnitZ()), 2.0);
-  for (const auto& n : SurfaceNormal(scan).normalsAt(curve)) EXPECT_LT(angleDeg(n, Eigen::Vector3d::UnitZ()), 2.0);
+  for (const Points3& normals : {SurfaceNormal(scan, config).normalsAt(curve), SurfaceNormal(scan).normalsAt(curve)}) {
+    double mean = 0;
+    for (const auto& n : normals) {
+      EXPECT_LT(angleDeg(n, Eigen::Vector3d::UnitZ()), 10.0);
+      mean += angleDeg(n, Eigen::Vector3d::UnitZ()) / normals.size();
+    }
+    EXPECT_LT(mean, 0.3);
+  }
 }
 
 TEST(SurfaceNormal, ProjectsOntoTheFittedSurfaceAndRejectsTinyScans) {

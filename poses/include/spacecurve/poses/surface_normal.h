@@ -16,9 +16,10 @@ namespace spacecurve::poses {
 struct SurfaceNormalConfig {
   /// Neighbourhood sizes tried at each point (nearest surface points). The largest whose jet fits as
   /// well as the best (noise estimate, rms over the degrees of freedom left, within `residual_factor` of
-  /// the smallest) is used: large where the surface is flat and noisy, small where it curves or ends.
-  std::vector<int> neighbourhoods{32, 64, 128, 192};
-  double residual_factor = 1.5;
+  /// the smallest allowing for each estimate's sampling spread) is used: large where the surface is flat
+  /// and noisy, small where it curves or ends.
+  std::vector<int> neighbourhoods{48, 96, 192, 384};
+  double residual_factor = 1.2;
   int jet_degree = 2;
   /// Out of the material: normals point towards this point when set (a scanner's viewpoint); otherwise
   /// CGAL's mst_orient_normals makes them consistent over the curve's surface points, and the normal at
