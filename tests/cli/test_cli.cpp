@@ -167,6 +167,20 @@ TEST_F(Cli, FitCylinderPrintsTheDesignJson) {
   EXPECT_EQ(run.out.front(), '{');
 }
 
+TEST_F(Cli, AngleOrderingGivesTheSamePosesOnTable1AndThreadsDoNotMatter) {
+  const std::string sample = std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv";
+  ASSERT_EQ(runCli(dir_, "plan '" + sample + "' -o a.csv").exit_code, 0);
+  ASSERT_EQ(runCli(dir_, "plan '" + sample + "' --order angle -o b.csv").exit_code, 0);
+  ASSERT_EQ(runCli(dir_, "plan '" + sample + "' --threads 1 -o c.csv").exit_code, 0);
+  ASSERT_EQ(runCli(dir_, "plan '" + sample + "' --threads 2 --seed 1 -o d.csv").exit_code, 0);
+  EXPECT_EQ(readFile(dir_ / "a.csv"), readFile(dir_ / "b.csv"));
+  EXPECT_EQ(readFile(dir_ / "c.csv"), readFile(dir_ / "d.csv"));
+  EXPECT_EQ(readFile(dir_ / "a.csv"), readFile(dir_ / "c.csv"));
+  const CliRun smooth = runCli(dir_, "plan '" + sample + "' --smoothing 0.3 --step 2 --max-angle 5 --report r.json -o e.csv");
+  ASSERT_EQ(smooth.exit_code, 0) << smooth.err;
+  EXPECT_NE(readFile(dir_ / "r.json").find("\"max_angle_deg\": 5"), std::string::npos);
+}
+
 TEST_F(Cli, HelpHasAnExample) {
   const CliRun run = runCli(dir_, "plan --help");
   EXPECT_EQ(run.exit_code, 0);
