@@ -1,5 +1,6 @@
 #include "plan_command.h"
 
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -58,7 +59,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
       ->check(CLI::IsMember({"general", "angle"}));
   cmd->add_flag("--largest-curve", o.config.largest_curve, "Several separate curves: plan the largest");
   cmd->add_option("--smoothing", o.config.smoothing,
-                  "Smoothing spline within this distance of the targets (dense noisy samples; open curves)")
+                  "Smoothing spline within this distance of the targets (noisy or dense samples; open or closed)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--step", o.config.sampling.step, "No two poses farther apart along the curve than this")
       ->check(CLI::NonNegativeNumber);
@@ -92,7 +93,9 @@ void runPlan(PlanOptions& o) {
   // Check every output before any work, so that a bad path costs nothing and leaves nothing.
   if (!o.output.empty()) io::checkOutputPath(o.output, {o.input, o.surface_cloud});
   if (!o.report.empty()) io::checkOutputPath(o.report, {o.input, o.surface_cloud});
-  if (!o.output.empty() && !o.report.empty()) io::checkOutputPath(o.report, {o.output});
+  if (!o.output.empty() && !o.report.empty() &&
+      std::filesystem::weakly_canonical(o.output) == std::filesystem::weakly_canonical(o.report))
+    throw OutputError(o.report + ": --report is the same file as --output; expected two files");
 
   io::ReadOptions read_options;
   read_options.columns = splitList(o.columns);
@@ -113,6 +116,8 @@ void runPlan(PlanOptions& o) {
     report.emplace(o.report);
     report->stream() << planner::reportToJson(result.report);
   }
+  if (csv) csv->finish();  // both written and synced before either appears
+  if (report) report->finish();
   if (csv) csv->commit();
   if (report) report->commit();
   if (!csv) io::writePoseCsv(std::cout, result.poses);

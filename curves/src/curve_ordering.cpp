@@ -115,8 +115,9 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   const std::size_t n = points.size();
   if (n < 2) throw DataError("ordering needs at least 2 points, got " + std::to_string(n));
   const std::vector<Edge> forest = spanningForest(points, config.neighbours);
-  std::vector<double> lengths;
-  for (const Edge& e : forest) lengths.push_back(e.length);
+  std::vector<double> lengths;  // repeated points give zero-length edges: they do not set the spacing
+  for (const Edge& e : forest)
+    if (e.length > 0.0) lengths.push_back(e.length);
   const double typical = median(lengths);
   if (!(typical > 0.0) && std::all_of(points.begin(), points.end(), [&](const auto& p) { return p == points[0]; }))
     throw DegenerateError("all " + std::to_string(n) + " points are at the same place; they define no curve");

@@ -57,12 +57,12 @@ std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfi
   std::vector<int> parts(spline.segmentCount(), config.subdivisions);
   for (std::size_t i = 0; i < spline.segmentCount(); ++i) {
     const double length = spline.arcLength(i);
-    if (config.step > 0.0) parts[i] = std::max(parts[i], static_cast<int>(std::ceil(length / config.step - 1e-9)));
+    const auto capped = [](double count) { return static_cast<int>(std::min(std::ceil(count), 1e6)); };
+    if (config.step > 0.0) parts[i] = std::max(parts[i], capped(length / config.step - 1e-9));
     if (config.chord_tolerance > 0.0) {
       double kappa = 0.0;
       for (int k = 0; k <= 16; ++k) kappa = std::max(kappa, spline.curvature(i, k / 16.0));
-      if (kappa > 0.0)
-        parts[i] = std::max(parts[i], static_cast<int>(std::ceil(length / std::sqrt(8.0 * config.chord_tolerance / kappa))));
+      if (kappa > 0.0) parts[i] = std::max(parts[i], capped(length / std::sqrt(8.0 * config.chord_tolerance / kappa)));
     }
     parts[i] = std::min(parts[i], 1000000);
   }

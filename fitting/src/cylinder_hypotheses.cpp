@@ -28,10 +28,11 @@ bool circleThrough(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
 
 // Adaptive RANSAC stop: iterations needed to draw one all-inlier sample of `size` with `confidence`.
 int neededIterations(double inlier_ratio, int size, double confidence, int cap) {
-  const double all_in = std::pow(std::clamp(inlier_ratio, 1e-9, 1.0), size);
+  const double all_in = std::pow(std::clamp(inlier_ratio, 0.0, 1.0), size);
   if (all_in >= 1.0 - 1e-12) return 1;
-  const double n = std::log(1.0 - confidence) / std::log(1.0 - all_in);
-  return static_cast<int>(std::min<double>(cap, std::ceil(n)));
+  if (all_in < 1e-15) return cap;  // nothing found yet: keep drawing
+  const double n = std::log1p(-confidence) / std::log1p(-all_in);
+  return static_cast<int>(std::clamp(std::ceil(n), 1.0, static_cast<double>(cap)));
 }
 
 struct Scored {

@@ -190,7 +190,7 @@ curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance, co
                                      bool closed) {
   if (!(tolerance > 0.0)) throw ConfigError("smoothing tolerance must be > 0");
   const std::size_t n = points.size();
-  if (n < (closed ? 4u : 3u)) throw DataError("a smoothing spline needs at least 4 samples, got " + std::to_string(n));
+  if (n < (closed ? 4u : 3u)) throw DataError("a smoothing spline needs at least " + std::string(closed ? "4" : "3") + " samples, got " + std::to_string(n));
   if (parameter && parameter->size() != n) throw ConfigError("smoothing spline: one parameter per sample");
   std::vector<double> t;
   if (closed) {  // chord length around the loop, the closing chord included

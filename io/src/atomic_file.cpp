@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -60,11 +61,21 @@ AtomicFile::~AtomicFile() {
   }
 }
 
-void AtomicFile::commit() {
+void AtomicFile::finish() {
+  if (finished_) return;
   stream_.flush();
   const bool written = static_cast<bool>(stream_);
   stream_.close();
   if (!written || stream_.fail()) throw OutputError(path_ + ": write failed (disk full?)");
+  const int fd = ::open(temp_path_.c_str(), O_RDONLY);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  if (fd >= 0) ::close(fd);
+  if (!synced) throw OutputError(path_ + ": cannot sync the finished file to disk: " + std::strerror(errno));
+  finished_ = true;
+}
+
+void AtomicFile::commit() {
+  finish();
   // mkstemp creates 0600; give the result the usual mode for a new file.
   const mode_t mask = ::umask(0);
   ::umask(mask);

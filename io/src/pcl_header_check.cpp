@@ -97,7 +97,8 @@ void checkPcdHeader(const std::string& path) {
     throw InputError(path, line_of["WIDTH"], 0, "WIDTH is not a count");
   if (keys.count("HEIGHT") && (keys["HEIGHT"].size() != 1 || !toCount(keys["HEIGHT"][0], height)))
     throw InputError(path, line_of["HEIGHT"], 0, "HEIGHT is not a count");
-  if (width * height > kMaxPoints) throw InputError(path, line_of["WIDTH"], 0, "WIDTH x HEIGHT is implausibly large");
+  if (width > kMaxPoints || (height > 0 && width > kMaxPoints / height))
+    throw InputError(path, line_of["WIDTH"], 0, "WIDTH x HEIGHT is implausibly large");
   points = width * height;
   if (keys.count("POINTS")) {
     std::uint64_t stated = 0;

@@ -22,7 +22,7 @@ std::string extensionOf(const std::string& path) {
 void checkReadable(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw InputError(path, 0, 0, "no such file");
+  if (ec || !std::filesystem::exists(status)) throw InputError(path, 0, 0, "no such file; expected an existing point file");
   if (std::filesystem::is_directory(status))
     throw InputError(path, 0, 0, "is a directory; expected a point file");
   if (!std::filesystem::is_regular_file(status))

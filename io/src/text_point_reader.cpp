@@ -104,8 +104,10 @@ std::vector<Line> contentLines(std::string_view text) {
 }
 
 Delimiter detectDelimiter(std::string_view line) {
-  if (line.find(',') != std::string_view::npos) return Delimiter::kComma;
+  // Semicolons first: a file that uses them may write decimal commas (1,5;2,0;3,25), which is then a clear
+  // "not a number" error rather than a column count.
   if (line.find(';') != std::string_view::npos) return Delimiter::kSemicolon;
+  if (line.find(',') != std::string_view::npos) return Delimiter::kComma;
   return Delimiter::kWhitespace;
 }
 

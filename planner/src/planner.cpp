@@ -227,7 +227,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     for (std::size_t i = 0; i < parts.size(); ++i) {
       if (worst[i] <= 1.0) continue;
       ok = false;
-      const int wanted = static_cast<int>(std::ceil(parts[i] * std::max(1.2, 1.05 * worst[i])));
+      const int wanted = static_cast<int>(std::min(std::ceil(parts[i] * std::max(1.2, 1.05 * worst[i])), 1e6));
       parts[i] = std::min(std::max(parts[i] + 1, wanted), 1000000);
     }
     if (ok) break;

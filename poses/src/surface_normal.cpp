@@ -160,7 +160,11 @@ SurfaceEstimate SurfaceNormal::Impl::one(const Eigen::Vector3d& query) const {
 
 SurfaceNormal::SurfaceNormal(const Points3& surface, const SurfaceNormalConfig& config) {
   if (surface.size() < 24) throw DataError("a surface scan needs at least 24 points, got " + std::to_string(surface.size()));
-  if (config.neighbourhoods.empty()) throw ConfigError("surface normal: no neighbourhood sizes");
+  if (config.neighbourhoods.empty() ||
+      *std::min_element(config.neighbourhoods.begin(), config.neighbourhoods.end()) < 10)
+    throw ConfigError("surface normal: neighbourhood sizes must be at least 10 points");
+  if (config.jet_degree != 2) throw ConfigError("surface normal: only degree-2 jets are supported");
+  if (!(config.residual_factor >= 1.0)) throw ConfigError("surface normal: residual factor must be >= 1");
   impl_ = std::make_unique<Impl>(surface, config);
 }
 
@@ -177,15 +181,19 @@ std::vector<SurfaceEstimate> SurfaceNormal::estimate(const Points3& positions) c
   using Tagged = std::tuple<Point, Vector, std::size_t>;
   std::vector<Tagged> tagged;
   tagged.reserve(out.size());
-  for (std::size_t j = 0; j < out.size(); ++j) {
-    const auto& e = out[j];
-    tagged.emplace_back(Point(e.nearest.x(), e.nearest.y(), e.nearest.z()),
+  for (std::size_t j = 0; j < out.size(); ++j) {  // on the query positions: distinct along the curve,
+    const auto& e = out[j];                          // unlike nearest scan points, which dense poses share
+    tagged.emplace_back(Point(positions[j].x(), positions[j].y(), positions[j].z()),
                         Vector(e.normal.x(), e.normal.y(), e.normal.z()), j);
   }
   const int k = std::min<int>(impl_->config.orientation_neighbours, static_cast<int>(out.size()) - 1);
-  CGAL::mst_orient_normals(tagged, static_cast<unsigned int>(std::max(k, 2)),
-                           CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Tagged>())
-                               .normal_map(CGAL::Nth_of_tuple_property_map<1, Tagged>()));
+  const auto unoriented = CGAL::mst_orient_normals(tagged, static_cast<unsigned int>(std::max(k, 2)),
+                                                   CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Tagged>())
+                                                       .normal_map(CGAL::Nth_of_tuple_property_map<1, Tagged>()));
+  if (unoriented != tagged.end())
+    throw DataError("surface normal: the curve's points fall apart into pieces that CGAL's MST orientation cannot "
+                    "connect (" + std::to_string(tagged.end() - unoriented) + " of " + std::to_string(tagged.size()) +
+                    " left unoriented); give --viewpoint");
   for (const auto& [point, normal, j] : tagged) out[j].normal = toEigen(normal).normalized();
   return out;
 }

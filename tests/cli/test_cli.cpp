@@ -100,6 +100,8 @@ const std::vector<BadInput>& badInputs() {
        "folder 'nope' does not exist"},
       {"report folder missing", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --report nope/r.json", 5,
        "does not exist"},
+      {"report is the output", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --report ./out.csv", 5,
+       "--report is the same file as --output"},
       {"output is the input", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o ./in.csv", 5, "is the input file"},
       {"unknown option", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --bogus", 2, "bogus"},
       {"subdivisions out of range", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --subdivisions 0", 2,

@@ -116,6 +116,17 @@ TEST(CurveOrdering, SeparateCurvesAreNamedOrTheLargestKept) {
   EXPECT_EQ(r.curve_sizes, (std::vector<std::size_t>{50, 20, 10}));
 }
 
+TEST(CurveOrdering, EveryPointGivenTwiceIsStillOneCurve) {
+  Points3 points;
+  for (int i = 0; i < 10; ++i) {
+    points.emplace_back(i, 0.1 * i * i, 0);
+    points.emplace_back(i, 0.1 * i * i, 0);
+  }
+  const CurveOrderingResult r = orderAlongCurve(points);
+  EXPECT_EQ(r.curve_sizes, (std::vector<std::size_t>{20}));
+  EXPECT_FALSE(r.order.closed);
+}
+
 TEST(CurveOrdering, RejectsCoincidentAndTooFewPoints) {
   EXPECT_THROW(orderAlongCurve(Points3(5, Eigen::Vector3d(1, 2, 3))), DegenerateError);
   EXPECT_THROW(orderAlongCurve({{1, 2, 3}}), DataError);

@@ -171,6 +171,9 @@ TEST(SurfaceNormal, ProjectsOntoTheFittedSurfaceAndRejectsTinyScans) {
   for (std::size_t i = 0; i < s.curve.size(); ++i) lifted.push_back(s.curve[i] + 0.5 * s.true_normals[i]);
   for (const auto& e : normals.estimate(lifted)) EXPECT_NEAR(e.projected.norm(), 120.0, 0.05);
   EXPECT_THROW(SurfaceNormal(Points3(10, Eigen::Vector3d::Zero())), DataError);
+  SurfaceNormalConfig tiny;
+  tiny.neighbourhoods = {6};
+  EXPECT_THROW(SurfaceNormal(s.scan, tiny), ConfigError);
 }
 
 }  // namespace

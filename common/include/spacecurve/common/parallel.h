@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <exception>
 #include <vector>
 
 #ifdef _OPENMP
@@ -29,23 +30,44 @@ template <class Partial, class F>
 Partial blockedReduce(std::size_t n, int num_threads, F&& f, std::size_t block = 16384) {
   const std::size_t blocks = (n + block - 1) / block;
   std::vector<Partial> partial(blocks);
-  const int threads = std::max(1, std::min<int>(resolveThreads(num_threads), static_cast<int>(blocks)));
+  const int threads = std::max(1, std::min<int>(resolveThreads(num_threads), static_cast<int>(std::max<std::size_t>(blocks, 1))));
+  std::exception_ptr failure;
 #pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(blocks); ++b) {
     const std::size_t begin = static_cast<std::size_t>(b) * block;
-    f(begin, std::min(n, begin + block), partial[static_cast<std::size_t>(b)]);
+    try {
+      f(begin, std::min(n, begin + block), partial[static_cast<std::size_t>(b)]);
+    } catch (...) {
+#pragma omp critical(spacecurve_blocked_reduce)
+      if (!failure) failure = std::current_exception();
+    }
   }
+  if (failure) std::rethrow_exception(failure);
   Partial total{};
   for (const Partial& p : partial) total += p;
   return total;
 }
 
-/// \brief `f(i)` for every `i` in `[0, n)`, in parallel; `f` must write only its own outputs.
+/// \brief `f(i)` for every `i` in `[0, n)`, in parallel; `f` must write only its own outputs. An exception
+/// thrown by `f` (the one of the smallest `i`) is rethrown after the loop: none escapes the parallel region.
 template <class F>
 void parallelFor(std::size_t n, int num_threads, F&& f) {
   const int threads = std::max(1, resolveThreads(num_threads));
+  std::exception_ptr first;
+  std::size_t first_index = n;
 #pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1 && n > 1024)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) f(static_cast<std::size_t>(i));
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
+    try {
+      f(static_cast<std::size_t>(i));
+    } catch (...) {
+#pragma omp critical(spacecurve_parallel_for)
+      if (static_cast<std::size_t>(i) < first_index) {
+        first_index = static_cast<std::size_t>(i);
+        first = std::current_exception();
+      }
+    }
+  }
+  if (first) std::rethrow_exception(first);
 }
 
 }  // namespace spacecurve

@@ -27,7 +27,10 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ostream& stream() { return stream_; }
-  /// Flushes, closes and renames into place; throws OutputError on any failure (and removes the temp).
+  /// Flushes, syncs to disk and closes the temporary file; throws OutputError if anything failed. Call it
+  /// on every output before publishing any, so that a failure leaves none of them changed.
+  void finish();
+  /// Renames the finished file into place (finishing it first if needed); throws OutputError on failure.
   void commit();
   const std::string& path() const { return path_; }
 
@@ -35,6 +38,7 @@ class AtomicFile {
   std::string path_;
   std::string temp_path_;
   std::ofstream stream_;
+  bool finished_ = false;
   bool committed_ = false;
 };
 
