@@ -94,7 +94,8 @@ void runPlan(PlanOptions& o) {
   if (!o.output.empty()) io::checkOutputPath(o.output, {o.input, o.surface_cloud});
   if (!o.report.empty()) io::checkOutputPath(o.report, {o.input, o.surface_cloud});
   if (!o.output.empty() && !o.report.empty() &&
-      std::filesystem::weakly_canonical(o.output) == std::filesystem::weakly_canonical(o.report))
+      std::filesystem::weakly_canonical(std::filesystem::absolute(o.output)) ==
+          std::filesystem::weakly_canonical(std::filesystem::absolute(o.report)))
     throw OutputError(o.report + ": --report is the same file as --output; expected two files");
 
   io::ReadOptions read_options;
