@@ -191,6 +191,13 @@ PointSet parseTextPoints(std::string_view text, const std::string& name, const R
   const bool has_header =
       std::any_of(first.begin(), first.end(), [&](const Field& f) { return !parseNumber(f.text, unused); }) &&
       std::none_of(first.begin(), first.end(), [&](const Field& f) { return parseNumber(f.text, unused); });
+  for (const Field& f : first) {  // "1,5;2,0" is European decimal commas, not a header
+    std::string dotted(f.text);
+    std::replace(dotted.begin(), dotted.end(), ',', '.');
+    if (has_header && delimiter != Delimiter::kComma && dotted != f.text && parseNumber(dotted, unused))
+      throw InputError(name, lines.front().number, f.column,
+                       "'" + std::string(f.text) + "' has a decimal comma; expected a decimal point (" + dotted + ")");
+  }
   std::vector<std::string> header;
   if (has_header)
     for (const Field& f : first) header.push_back(lower(f.text));

@@ -59,7 +59,7 @@ TEST(TextPointReader, ErrorsNameLineAndColumn) {
   EXPECT_EQ(errorOf("1,2,3\n-inf,2,3\n"), "in.csv:2:1: '-inf' is not finite; expected a finite x");
   EXPECT_EQ(errorOf("1,,3\n"), "in.csv:1:3: '' is not a number; expected a decimal y");
   // Semicolons with decimal commas: named as numbers that do not parse, not as a column count.
-  EXPECT_EQ(errorOf("1,5;2,0;3,25\n"), "in.csv:1:1: '1,5' is not a number; expected a decimal x");
+  EXPECT_EQ(errorOf("1,5;2,0;3,25\n"), "in.csv:1:1: '1,5' has a decimal comma; expected a decimal point (1.5)");
 }
 
 TEST(TextPointReader, RejectsFilesThatHoldNoPoints) {
