@@ -3,13 +3,12 @@
 #include <sstream>
 
 #include "spacecurve/common/error.h"
+#include "text_lists.h"
 
 namespace spacecurve::tools {
 
 Eigen::Vector3d parseVector(const std::string& text, const std::string& what) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) parts.push_back(item);
+  const std::vector<std::string> parts = splitCommas(text);
   Eigen::Vector3d v;
   try {
     if (parts.size() != 3) throw std::invalid_argument("count");

@@ -8,19 +8,15 @@
 #include <nlohmann/json.hpp>
 
 #include "spacecurve/common/error.h"
+#include "text_lists.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/point_reader.h"
+#include "spacecurve/planner/report_json.h"
 
 namespace spacecurve::tools {
 namespace {
 
-std::vector<std::string> splitCommas(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
-  return out;
-}
-nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return planner::vectorJson(v); }
 
 }  // namespace
 
@@ -61,25 +57,14 @@ void runFitCylinder(FitCylinderOptions& o) {
   const fitting::CylinderFitResult fit = fitting::fitCylinder(kept, nullptr, config);
   const fitting::CylinderModel& m = fit.model;
 
-  nlohmann::ordered_json j;
-  j["axis_point"] = vec(m.axis.point);
-  j["axis_direction"] = vec(m.axis.direction);
-  j["radius"] = m.radius;
-  j["inliers"] = m.inliers;
-  j["rms"] = m.rms;
-  j["threshold"] = m.threshold;
+  nlohmann::ordered_json j = planner::cylinderJson(m);
   j["points"] = input.points.size();
   j["nan_dropped"] = input.nan_dropped;
   j["points_fitted"] = kept.size();
   j["planes_removed"] = nlohmann::ordered_json::array();
   for (const auto& p : planes.planes)
     j["planes_removed"].push_back({{"normal", vec(p.normal)}, {"offset", p.offset}, {"inliers", p.inliers}});
-  j["tilt_from_z_deg"] = fitting::tiltFromZDegrees(m.axis);
-  j["offset_from_z"] = fitting::offsetFromZ(m.axis);
-  j["offset_from_z_at_xoy"] = fitting::offsetFromZAtXoy(m.axis);
-  j["iterations"] = m.iterations;
   j["hypotheses"] = fit.hypotheses;
-  j["converged"] = m.converged;
   j["seed"] = config.seed;
 
   std::string text;

@@ -7,27 +7,12 @@
 #include <fmt/format.h>
 
 #include "spacecurve/common/error.h"
+#include "text_lists.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/point_reader.h"
 #include "spacecurve/io/pose_csv.h"
 
 namespace spacecurve::tools {
-namespace {
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  if (text.empty()) return out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    out.push_back(text.substr(start, comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-}  // namespace
 
 CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   CLI::App* cmd = app.add_subcommand("plan", "Plan tool poses T = [k m b p] along the curve through target points");
@@ -99,7 +84,7 @@ void runPlan(PlanOptions& o) {
     throw OutputError(o.report + ": --report is the same file as --output; expected two files");
 
   io::ReadOptions read_options;
-  read_options.columns = splitList(o.columns);
+  read_options.columns = splitCommas(o.columns);
   const io::PointSet input = io::readPoints(o.input, read_options);
   if (!o.surface_cloud.empty()) {
     io::PointSet scan = io::readPoints(o.surface_cloud);

@@ -4,11 +4,30 @@
 #include <nlohmann/json.hpp>
 
 #include "spacecurve/planner/planner.h"
+#include "spacecurve/planner/report_json.h"
 
 namespace spacecurve::planner {
 namespace {
-nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return vectorJson(v); }
 }  // namespace
+
+nlohmann::ordered_json vectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::ordered_json cylinderJson(const fitting::CylinderModel& c) {
+  nlohmann::ordered_json j;
+  j["axis_point"] = vectorJson(c.axis.point);
+  j["axis_direction"] = vectorJson(c.axis.direction);
+  j["radius"] = c.radius;
+  j["inliers"] = c.inliers;
+  j["rms"] = c.rms;
+  j["threshold"] = c.threshold;
+  j["tilt_from_z_deg"] = fitting::tiltFromZDegrees(c.axis);
+  j["offset_from_z"] = fitting::offsetFromZ(c.axis);
+  j["offset_from_z_at_xoy"] = fitting::offsetFromZAtXoy(c.axis);
+  j["iterations"] = c.iterations;
+  j["converged"] = c.converged;
+  return j;
+}
 
 std::string reportToJson(const PlanReport& r) {
   nlohmann::ordered_json j;
@@ -38,19 +57,8 @@ std::string reportToJson(const PlanReport& r) {
                                    r.method == Method::kPaper ? o.deviation + r.median_radius : o.deviation},
                                   {"sigmas", o.sigmas}});
   if (r.cylinder) {
-    const fitting::CylinderModel& c = *r.cylinder;
-    nlohmann::ordered_json cyl;
-    cyl["axis_point"] = vec(c.axis.point);
-    cyl["axis_direction"] = vec(c.axis.direction);
-    cyl["radius"] = c.radius;
-    cyl["inliers"] = c.inliers;
-    cyl["rms"] = c.rms;
-    cyl["threshold"] = c.threshold;
-    cyl["tilt_from_z_deg"] = fitting::tiltFromZDegrees(c.axis);
-    cyl["offset_from_z"] = fitting::offsetFromZ(c.axis);
-    cyl["offset_from_z_at_xoy"] = fitting::offsetFromZAtXoy(c.axis);
+    nlohmann::ordered_json cyl = cylinderJson(*r.cylinder);
     cyl["hypotheses"] = r.cylinder_hypotheses;
-    cyl["converged"] = c.converged;
     j["cylinder"] = cyl;
   }
   j["outliers"] = outliers;
