@@ -60,6 +60,9 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   cmd->add_option("--surface-cloud", o.surface_cloud, "Dense scan of the workpiece (implies --normal surface)");
   cmd->add_option("--viewpoint", o.viewpoint, "x,y,z: surface normals point towards it (default: the scan's PCD VIEWPOINT)");
   cmd->add_flag("--project-to-surface", o.config.project_to_surface, "Move each pose onto the fitted surface");
+  cmd->add_option("--max-surface-distance", o.config.surface_normals.max_distance,
+                  "A pose farther than this from the scan is an error; 0 = 2% of the scan's diagonal")
+      ->check(CLI::NonNegativeNumber);
   addCylinderOptions(cmd, o.cylinder);
   return cmd;
 }

@@ -92,6 +92,7 @@ std::string reportToJson(const PlanReport& r) {
   j["median_frame_rotation_deg"] = r.median_frame_rotation_deg;
   j["tangent"] = r.tangent;
   j["normal"] = r.normal;
+  if (r.surface_ignored) j["surface_cloud_ignored"] = "a surface cloud was given, but --normal chose " + r.normal;
   if (r.normal == "surface") {
     j["surface_points"] = r.surface_points;
     j["max_projection"] = r.max_projection;

@@ -233,6 +233,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     if (ok) break;
   }
   report.normal = normals.name();
+  report.surface_ignored = config.surface && config.normalKind() != NormalKind::kSurface;
   report.tangent = poses::toString(tangent);
   report.poses = estimated.poses.size();
   report.max_tangent_correction_deg = estimated.max_tangent_correction_deg;

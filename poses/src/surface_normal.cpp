@@ -64,7 +64,16 @@ double quadricNoise(const std::vector<Point>& pts, std::size_t use) {
 }  // namespace
 
 struct SurfaceNormal::Impl {
-  Impl(const Points3& surface, const SurfaceNormalConfig& c) : points(surface), config(c), tree(points) {}
+  Impl(const Points3& surface, const SurfaceNormalConfig& c) : points(surface), config(c), tree(points) {
+    if (config.max_distance <= 0.0) {
+      Eigen::Vector3d lo = points[0], hi = points[0];
+      for (const auto& p : points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      config.max_distance = 0.02 * (hi - lo).norm();
+    }
+  }
   Points3 points;  // a copy, so the tree's points outlive the caller's
   SurfaceNormalConfig config;
   KdTree3 tree;
@@ -175,6 +184,16 @@ Eigen::Vector3d SurfaceNormal::normalAt(const Eigen::Vector3d& p) const { return
 std::vector<SurfaceEstimate> SurfaceNormal::estimate(const Points3& positions) const {
   std::vector<SurfaceEstimate> out(positions.size());
   parallelFor(positions.size(), impl_->config.num_threads, [&](std::size_t j) { out[j] = impl_->one(positions[j]); });
+  std::size_t worst = 0;
+  for (std::size_t j = 0; j < out.size(); ++j)
+    if ((out[j].nearest - positions[j]).norm() > (out[worst].nearest - positions[worst]).norm()) worst = j;
+  if (!out.empty() && (out[worst].nearest - positions[worst]).norm() > impl_->config.max_distance) {
+    const Eigen::Vector3d& p = positions[worst];
+    throw DataError("pose " + std::to_string(worst) + " at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                    ", " + std::to_string(p.z()) + ") is " + std::to_string((out[worst].nearest - p).norm()) +
+                    " from the surface scan; expected at most " + std::to_string(impl_->config.max_distance) +
+                    " (is it the scan of this workpiece? --max-surface-distance)");
+  }
   if (impl_->config.viewpoint || out.size() < 2) return out;
   // No viewpoint: CGAL's minimum-spanning-tree orientation over the curve's surface points (it reorders
   // the range, so each entry carries its index).

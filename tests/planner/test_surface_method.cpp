@@ -47,6 +47,32 @@ TEST(SurfaceMethod, TargetsOnASphereCapGetTheSpheresNormals) {
   EXPECT_LE(worst, 1.0);
 }
 
+TEST(SurfaceMethod, BadScansAreClearErrorsAndAForcedCylinderWins) {
+  auto far_scan = std::make_shared<Points3>();  // a plate 500 away from the targets
+  for (int i = 0; i < 2000; ++i) far_scan->emplace_back(i % 50, i / 50, 500.0);
+  io::PointSet targets;
+  for (int i = 0; i < 40; ++i)
+    targets.points.emplace_back(45 * std::cos(i * 0.157), 45 * std::sin(i * 0.157), 20 * std::sin(3 * i * 0.157));
+  targets.group.assign(targets.points.size(), 0);
+  PlannerConfig config;
+  config.surface = far_scan;
+  try {
+    plan(targets, config);
+    FAIL() << "expected a DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("from the surface scan; expected at most"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("pose ", 0), 0u) << e.what();
+  }
+  config.surface = std::make_shared<Points3>();
+  EXPECT_THROW(plan(targets, config), DataError);  // empty scan
+  config.surface = far_scan;
+  config.normal = NormalKind::kCylinder;  // forced: the cylinder wins and the report says so
+  const PlanResult forced = plan(targets, config);
+  EXPECT_EQ(forced.report.normal, "cylinder");
+  EXPECT_TRUE(forced.report.surface_ignored);
+  EXPECT_NE(reportToJson(forced.report).find("surface_cloud_ignored"), std::string::npos);
+}
+
 TEST(SurfaceMethod, NeedsAScan) {
   PlannerConfig config;
   config.normal = NormalKind::kSurface;

@@ -1,6 +1,7 @@
 // Benchmark: normals for curve poses from a dense surface scan. spacecurve's SurfaceNormal (CGAL jet
 // fitting, adaptive neighbourhood, MST orientation; kd-tree build included) against PCL's
-// NormalEstimationOMP (PCA, k = 48) on the same query points and search surface. The surface is a sphere
+// NormalEstimationOMP (PCA, k = 48 and k = 384, the smallest and largest neighbourhoods spacecurve tries) on
+// the same query points and search surface. The surface is a sphere
 // cap (R = 120, polar angle up to 50 degrees, noise sigma 0.05) of N points; the queries are Q points of
 // a wavy ring on it. Medians of repeated runs; angle errors against the analytic normal.
 //
@@ -80,8 +81,8 @@ int main(int argc, char** argv) {
       truth.push_back(u);
       query_cloud->push_back(pcl::PointXYZ(static_cast<float>(r * u.x()), static_cast<float>(r * u.y()), static_cast<float>(r * u.z())));
     }
-    std::vector<double> ours, theirs;
-    Errors ours_err, theirs_err;
+    std::vector<double> ours, theirs, theirs_big;
+    Errors ours_err, theirs_err, theirs_big_err;
     for (int rep = 0; rep < repeat; ++rep) {
       auto start = Clock::now();
       spacecurve::poses::SurfaceNormalConfig config;
@@ -91,26 +92,31 @@ int main(int argc, char** argv) {
       ours.push_back(std::chrono::duration<double>(Clock::now() - start).count());
       ours_err = errors(est, truth);
 
-      start = Clock::now();
-      pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(static_cast<unsigned>(threads));
-      ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-      ne.setInputCloud(query_cloud);
-      ne.setSearchSurface(cloud);
-      ne.setKSearch(48);
-      pcl::PointCloud<pcl::Normal> out;
-      ne.compute(out);
-      theirs.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-      spacecurve::Points3 pcl_est;
-      for (const auto& q : out) pcl_est.emplace_back(q.normal_x, q.normal_y, q.normal_z);
-      theirs_err = errors(pcl_est, truth);
+      for (const int k : {48, 384}) {  // PCL at the smallest and the largest neighbourhood spacecurve tries
+        start = Clock::now();
+        pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(static_cast<unsigned>(threads));
+        ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+        ne.setInputCloud(query_cloud);
+        ne.setSearchSurface(cloud);
+        ne.setKSearch(k);
+        pcl::PointCloud<pcl::Normal> out;
+        ne.compute(out);
+        (k == 48 ? theirs : theirs_big).push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        spacecurve::Points3 pcl_est;
+        for (const auto& q : out) pcl_est.emplace_back(q.normal_x, q.normal_y, q.normal_z);
+        (k == 48 ? theirs_err : theirs_big_err) = errors(pcl_est, truth);
+      }
     }
     std::sort(ours.begin(), ours.end());
     std::sort(theirs.begin(), theirs.end());
-    const double a = ours[ours.size() / 2], b = theirs[theirs.size() / 2];
+    std::sort(theirs_big.begin(), theirs_big.end());
+    const double a = ours[ours.size() / 2], b = theirs[theirs.size() / 2], c = theirs_big[theirs_big.size() / 2];
     std::printf("| %zu | %zu | spacecurve SurfaceNormal (CGAL jets) | %.3f | %.3f | %.3f | %.2fx |\n", n, queries, a,
                 ours_err.mean, ours_err.max, b / a);
     std::printf("| %zu | %zu | PCL NormalEstimationOMP k=48 | %.3f | %.3f | %.3f | 1x |\n", n, queries, b,
                 theirs_err.mean, theirs_err.max);
+    std::printf("| %zu | %zu | PCL NormalEstimationOMP k=384 | %.3f | %.3f | %.3f | %.2fx |\n", n, queries, c,
+                theirs_big_err.mean, theirs_big_err.max, b / c);
     std::fflush(stdout);
   }
   return 0;

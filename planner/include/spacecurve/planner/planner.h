@@ -117,6 +117,7 @@ struct PlanReport {
   std::string tangent = "forward-difference";
   std::string normal = "z-axis";
   std::size_t surface_points = 0;         ///< kSurface: points of the scan
+  bool surface_ignored = false;           ///< a scan was given but another normal source was chosen
   double max_projection = 0.0;            ///< kSurface with project_to_surface: the largest move
   double max_tangent_correction_deg = 0.0;
 };

@@ -26,6 +26,9 @@ struct SurfaceNormalConfig {
   /// the highest point (largest z) points up.
   std::optional<Eigen::Vector3d> viewpoint;
   int orientation_neighbours = 12;  ///< k of the orientation graph
+  /// A query farther than this from the scan is an error (the scan does not cover the curve); 0: 2 % of
+  /// the scan's bounding-box diagonal.
+  double max_distance = 0.0;
   int num_threads = 0;
 };
 
