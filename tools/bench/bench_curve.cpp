@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.h"
 #include "spacecurve/curves/curve_ordering.h"
 #include "spacecurve/curves/curve_sampler.h"
 #include "spacecurve/fitting/spline_fitting.h"
@@ -43,20 +44,10 @@ struct Times {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::size_t> sizes{10000, 100000, 1000000};
-  int repeat = 5;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
-    if (!std::strcmp(argv[i], "--sizes")) {
-      sizes.clear();
-      std::string s(argv[i + 1]);
-      for (std::size_t a = 0; a < s.size();) {
-        const std::size_t b = std::min(s.find(',', a), s.size());
-        sizes.push_back(std::stoull(s.substr(a, b - a)));
-        a = b + 1;
-      }
-    }
-  }
+  const spacecurve::bench::Args args =
+      spacecurve::bench::parseArgs(argc, argv, {{10000, 100000, 1000000}, 5, 2}, [](const std::string&, const std::string&) {});
+  const std::vector<std::size_t>& sizes = args.sizes;
+  const int repeat = args.repeat;
   std::printf("| samples | order s | smoothing spline s | sampling s | poses s | total s (median of %d) | poses |\n", repeat);
   std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::size_t n : sizes) {

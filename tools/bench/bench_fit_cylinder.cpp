@@ -23,6 +23,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include "bench_args.h"
 #include "spacecurve/fitting/cylinder_segmentation.h"
 
 namespace {
@@ -153,30 +154,16 @@ Outcome median(std::vector<Outcome> runs) {
   return runs[runs.size() / 2];
 }
 
-std::vector<std::size_t> parseSizes(const char* text) {
-  std::vector<std::size_t> out;
-  std::string s(text);
-  std::size_t start = 0;
-  while (start < s.size()) {
-    const std::size_t comma = std::min(s.find(',', start), s.size());
-    out.push_back(std::stoull(s.substr(start, comma - start)));
-    start = comma + 1;
-  }
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::size_t> sizes{100000, 1000000, 10000000};
-  int repeat = 3, threads = 2;
   std::size_t pcl_max = 10000000;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--sizes")) sizes = parseSizes(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
-    if (!std::strcmp(argv[i], "--threads")) threads = std::max(1, std::atoi(argv[i + 1]));
-    if (!std::strcmp(argv[i], "--pcl-max")) pcl_max = std::stoull(argv[i + 1]);
-  }
+  const spacecurve::bench::Args args = spacecurve::bench::parseArgs(
+      argc, argv, {{100000, 1000000, 10000000}, 3, 2}, [&](const std::string& name, const std::string& value) {
+        if (name == "--pcl-max") pcl_max = std::stoull(value);
+      });
+  const std::vector<std::size_t>& sizes = args.sizes;
+  const int repeat = args.repeat, threads = args.threads;
   std::printf("| points | method | median s (of %d) | peak RSS MB | axis err deg | radius err | offset err | speed-up |\n",
               repeat);
   std::printf("|---:|---|---:|---:|---:|---:|---:|---:|\n");

@@ -18,6 +18,7 @@
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/search/kdtree.h>
 
+#include "bench_args.h"
 #include "spacecurve/poses/surface_normal.h"
 
 namespace {
@@ -40,23 +41,13 @@ Errors errors(const spacecurve::Points3& est, const spacecurve::Points3& truth) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::size_t> sizes{100000, 1000000, 10000000};
   std::size_t queries = 10000;
-  int repeat = 3, threads = 2;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--queries")) queries = std::stoull(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
-    if (!std::strcmp(argv[i], "--threads")) threads = std::max(1, std::atoi(argv[i + 1]));
-    if (!std::strcmp(argv[i], "--sizes")) {
-      sizes.clear();
-      std::string s(argv[i + 1]);
-      for (std::size_t a = 0; a < s.size();) {
-        const std::size_t b = std::min(s.find(',', a), s.size());
-        sizes.push_back(std::stoull(s.substr(a, b - a)));
-        a = b + 1;
-      }
-    }
-  }
+  const spacecurve::bench::Args args = spacecurve::bench::parseArgs(
+      argc, argv, {{100000, 1000000, 10000000}, 3, 2}, [&](const std::string& name, const std::string& value) {
+        if (name == "--queries") queries = std::stoull(value);
+      });
+  const std::vector<std::size_t>& sizes = args.sizes;
+  const int repeat = args.repeat, threads = args.threads;
   std::printf("| surface points | queries | method | median s (of %d) | mean err deg | max err deg | speed-up |\n", repeat);
   std::printf("|---:|---:|---|---:|---:|---:|---:|\n");
   const double r = 120, cos_max = std::cos(50 * M_PI / 180);
