@@ -133,6 +133,7 @@ TEST(SurfaceNormal, AgreesWithTheCylinderNormalOnADenseCylinderScan) {
     const double d = angleDeg(a[i], b[i]);
     mean += std::min(d, 180 - d) / a.size();
   }
+  std::printf("surface vs cylinder normal: mean difference %.3f deg\n", mean);
   EXPECT_LE(mean, 0.3);
 }
 
