@@ -77,6 +77,8 @@ void runPlan(PlanOptions& o) {
   if (!o.viewpoint.empty()) o.config.surface_normals.viewpoint = parseVector(o.viewpoint, "--viewpoint");
   finishCylinderOptions(o.cylinder);
   o.config.cylinder = o.cylinder.config;
+  // The scan is read below; until then a placeholder stands for it, so that validation sees the choice.
+  if (!o.surface_cloud.empty()) o.config.surface = std::make_shared<const Points3>();
   o.config.validate();
   // Check every output before any work, so that a bad path costs nothing and leaves nothing.
   if (!o.output.empty()) io::checkOutputPath(o.output, {o.input, o.surface_cloud});
@@ -94,6 +96,7 @@ void runPlan(PlanOptions& o) {
     if (!o.config.surface_normals.viewpoint && scan.viewpoint) o.config.surface_normals.viewpoint = scan.viewpoint;
     o.config.surface = std::make_shared<const Points3>(std::move(scan.points));
   }
+  o.config.validate();
   const planner::PlanResult result = planner::plan(input, o.config);
 
   std::optional<io::AtomicFile> csv, report;

@@ -183,6 +183,37 @@ TEST_F(Cli, AngleOrderingGivesTheSamePosesOnTable1AndThreadsDoNotMatter) {
   EXPECT_NE(readFile(dir_ / "r.json").find("\"max_angle_deg\": 5"), std::string::npos);
 }
 
+TEST_F(Cli, PlansWithNormalsFromASurfaceScan) {
+  // A sphere-cap scan (R = 120) as an ASCII PCD whose VIEWPOINT is above it, and 40 targets on it.
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::ofstream scan(dir_ / "scan.pcd");
+  const int n = 30000;
+  scan << "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " << n
+       << "\nHEIGHT 1\nVIEWPOINT 0 0 500 1 0 0 0\nPOINTS " << n << "\nDATA ascii\n";
+  const double cos_max = std::cos(50 * M_PI / 180);
+  for (int i = 0; i < n; ++i) {
+    const double c = cos_max + (1 - cos_max) * unit(rng), a = 2 * M_PI * unit(rng), s = std::sqrt(1 - c * c);
+    scan << 120 * s * std::cos(a) << " " << 120 * s * std::sin(a) << " " << 120 * c << "\n";
+  }
+  scan.close();
+  std::ofstream targets(dir_ / "targets.csv");
+  targets << "x,y,z\n";
+  for (int i = 0; i < 40; ++i) {
+    const double p = 2 * M_PI * i / 40, t = (30 + 6 * std::sin(3 * p)) * M_PI / 180;
+    targets << 120 * std::sin(t) * std::cos(p) << "," << 120 * std::sin(t) * std::sin(p) << "," << 120 * std::cos(t) << "\n";
+  }
+  targets.close();
+  const CliRun run = runCli(dir_, "plan targets.csv --surface-cloud scan.pcd --project-to-surface -o poses.csv --report r.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string report = readFile(dir_ / "r.json");
+  EXPECT_NE(report.find("\"normal\": \"surface\""), std::string::npos) << report;
+  EXPECT_NE(report.find("\"max_projection\""), std::string::npos);
+  const CliRun forced = runCli(dir_, "plan targets.csv --surface-cloud scan.pcd --normal cylinder -o p2.csv --report r2.json");
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_NE(readFile(dir_ / "r2.json").find("surface_cloud_ignored"), std::string::npos);
+}
+
 TEST_F(Cli, HelpHasAnExample) {
   const CliRun run = runCli(dir_, "plan --help");
   EXPECT_EQ(run.exit_code, 0);
