@@ -17,18 +17,16 @@ Closure parseClosure(const std::string& text) {
   throw ConfigError("closed '" + text + "': expected auto, yes or no");
 }
 
-namespace {
-// Two unit vectors completing the axis direction to a right-handed basis; x and y for the z axis.
-void basisAbout(const Eigen::Vector3d& d, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
-  if (d == Eigen::Vector3d::UnitZ()) {
-    e1 = Eigen::Vector3d::UnitX();
-    e2 = Eigen::Vector3d::UnitY();
-    return;
+double angleAbout(const Axis& axis, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = axis.direction.normalized();
+  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX(), e2 = Eigen::Vector3d::UnitY();
+  if (d != Eigen::Vector3d::UnitZ()) {
+    e1 = d.unitOrthogonal();
+    e2 = d.cross(e1);
   }
-  e1 = d.unitOrthogonal();
-  e2 = d.cross(e1);
+  const Eigen::Vector3d v = p - axis.point;
+  return std::atan2(v.dot(e2), v.dot(e1));
 }
-}  // namespace
 
 CurveOrder orderByAngle(const Points3& points, const AngleOrderingConfig& config) {
   const double norm = config.axis.direction.norm();
@@ -36,16 +34,12 @@ CurveOrder orderByAngle(const Points3& points, const AngleOrderingConfig& config
   const std::size_t n = points.size();
   if (n < 2) throw DataError("ordering needs at least 2 targets, got " + std::to_string(n));
   const Eigen::Vector3d d = config.axis.direction / norm;
-  Eigen::Vector3d e1, e2;
-  basisAbout(d, e1, e2);
-
   std::vector<double> angle(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3d v = points[i] - config.axis.point;
-    const double x = v.dot(e1), y = v.dot(e2);
-    if (std::hypot(x, y) <= 1e-12 * std::max(1.0, v.norm()))
+    if ((v - v.dot(d) * d).norm() <= 1e-12 * std::max(1.0, v.norm()))
       throw DataError("target " + std::to_string(i) + " lies on the axis; its angle about the axis is undefined");
-    angle[i] = std::atan2(y, x);
+    angle[i] = angleAbout(config.axis, points[i]);
   }
   CurveOrder result;
   result.order.resize(n);

@@ -12,6 +12,7 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/kd_tree.h"
+#include "spacecurve/common/statistics.h"
 
 namespace spacecurve::curves {
 namespace {
@@ -21,28 +22,7 @@ struct Edge {
   double length;
 };
 
-struct DisjointSets {
-  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  std::size_t find(std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  bool join(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-  std::vector<std::size_t> parent;
-};
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 // Minimum spanning forest of the k-nearest-neighbour graph.
 std::vector<Edge> spanningForest(const Points3& points, int k) {
@@ -98,16 +78,6 @@ void reverseOrder(CurveOrderingResult& r) {
 
 }  // namespace
 
-double angleAbout(const Axis& axis, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d d = axis.direction.normalized();
-  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX(), e2 = Eigen::Vector3d::UnitY();
-  if (d != Eigen::Vector3d::UnitZ()) {
-    e1 = d.unitOrthogonal();
-    e2 = d.cross(e1);
-  }
-  const Eigen::Vector3d v = p - axis.point;
-  return std::atan2(v.dot(e2), v.dot(e1));
-}
 
 CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingConfig& config) {
   if (config.neighbours < 2 || !(config.max_gap > 1.0) || !(config.max_closing_gap > 0.0))

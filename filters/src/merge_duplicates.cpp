@@ -5,28 +5,9 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/kd_tree.h"
+#include "spacecurve/common/statistics.h"
 
 namespace spacecurve::filters {
-namespace {
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  if (values.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(values.begin(), mid));
-}
-
-std::size_t findRoot(std::vector<std::size_t>& parent, std::size_t i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
-}  // namespace
-
 double estimateTargetSpacing(const Points3& points, double min_gap_ratio) {
   if (points.size() < 2) return 0.0;
   const KdTree3 tree(points);
@@ -69,22 +50,20 @@ DuplicateMergeResult mergeDuplicates(const Points3& points, const DuplicateMerge
   }
   if (points.empty()) return result;
 
-  std::vector<std::size_t> parent(points.size());
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(points.size());
   if (result.radius > 0.0) {
     const KdTree3 tree(points);
     for (std::size_t i = 0; i < points.size(); ++i)
       for (const auto& n : tree.within(points[i], result.radius)) {
         if (n.index == i || n.distance >= result.radius) continue;  // strictly closer than the radius
-        const std::size_t a = findRoot(parent, i), b = findRoot(parent, n.index);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        sets.join(i, n.index);
       }
   }
   // Output in order of each cluster's first member; the root is the smallest index of its cluster.
   result.cluster_of.assign(points.size(), 0);
   std::vector<std::size_t> output_of_root(points.size(), points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const std::size_t root = findRoot(parent, i);
+    const std::size_t root = sets.find(i);
     if (output_of_root[root] == points.size()) {
       output_of_root[root] = result.clusters.size();
       result.clusters.emplace_back();

@@ -4,17 +4,9 @@
 #include <cmath>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/statistics.h"
 
 namespace spacecurve::filters {
-namespace {
-double median(std::vector<double> values) {
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  if (values.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(values.begin(), mid));
-}
-}  // namespace
-
 RadialOutlierResult findRadialOutliers(const Points3& points, const RadialOutlierConfig& config) {
   const double norm = config.axis.direction.norm();
   if (!(norm > 0.0) || !std::isfinite(norm)) throw ConfigError("radial outlier rule: axis direction is zero");

@@ -14,6 +14,7 @@
 #include "spacecurve/common/kd_tree.h"
 #include "spacecurve/common/parallel.h"
 #include "spacecurve/common/random.h"
+#include "spacecurve/common/statistics.h"
 
 namespace spacecurve::fitting {
 namespace {
@@ -54,12 +55,6 @@ Shape shapeOf(const Points3& points, const std::vector<std::size_t>& sample) {
   return s;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 std::vector<std::size_t> within(const std::vector<double>& e, const std::vector<std::size_t>& of, double t) {
   std::vector<std::size_t> out;
@@ -68,17 +63,17 @@ std::vector<std::size_t> within(const std::vector<double>& e, const std::vector<
   return out;
 }
 
-struct Settled {
-  Cylinder cylinder;
+// A refined cylinder with the inlier threshold it settled at (Refined's rms is not needed here).
+struct Settled : detail::Refined {
   double threshold = 0.0;
-  int iterations = 0;
-  bool converged = false;
 };
 
 // Alternates inlier selection and refinement on `subset` until the inlier set and threshold settle.
 Settled settle(const Points3& points, const std::vector<std::size_t>& subset, const Candidate& start,
                double coarse, double fixed_threshold, double floor, const CylinderFitConfig& config) {
-  Settled s{start.cylinder, start.threshold, 0, false};
+  Settled s;
+  s.cylinder = start.cylinder;
+  s.threshold = start.threshold;
   std::vector<std::size_t> previous;
   for (int round = 0; round < 10; ++round) {
     const auto e = detail::residuals(points, &subset, s.cylinder, config.num_threads);
@@ -274,15 +269,12 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
     best.converged = again.converged;
   }
   // Final pass over every point at the settled threshold.
-  const auto e = detail::residuals(points, nullptr, best.cylinder, config.num_threads);
-  std::vector<std::size_t> all(n);
-  for (std::size_t i = 0; i < n; ++i) all[i] = i;
-  std::vector<std::size_t> inliers = within(e, all, best.threshold);
-  if (inliers.size() >= kMinPoints && n > subset.size()) {
-    const detail::Refined r = detail::refineCylinder(points, inliers, best.cylinder, 10, config.num_threads);
+  detail::InlierSet inliers = detail::inliersWithin(points, best.cylinder, best.threshold, config.num_threads);
+  if (inliers.indices.size() >= kMinPoints && n > subset.size()) {
+    const detail::Refined r = detail::refineCylinder(points, inliers.indices, best.cylinder, 10, config.num_threads);
     best.cylinder = r.cylinder;
     best.iterations += r.iterations;
-    inliers = within(detail::residuals(points, nullptr, best.cylinder, config.num_threads), all, best.threshold);
+    inliers = detail::inliersWithin(points, best.cylinder, best.threshold, config.num_threads);
   }
 
   CylinderModel& model = result.model;
@@ -292,14 +284,12 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
   model.converged = best.converged;
   model.axis.direction = canonical(best.cylinder.axis.direction);
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const std::size_t i : inliers) centroid += points[i];
-  if (!inliers.empty()) centroid /= static_cast<double>(inliers.size());
+  for (const std::size_t i : inliers.indices) centroid += points[i];
+  if (!inliers.indices.empty()) centroid /= static_cast<double>(inliers.indices.size());
   model.axis.point = detail::pointNearest(best.cylinder.axis, centroid);
-  model.inliers = inliers.size();
-  double sse = 0.0;
-  for (const std::size_t i : inliers) sse += std::pow(model.signedDistance(points[i]), 2);
-  model.rms = inliers.empty() ? 0.0 : std::sqrt(sse / static_cast<double>(inliers.size()));
-  result.inliers = std::move(inliers);
+  model.inliers = inliers.indices.size();
+  model.rms = inliers.indices.empty() ? 0.0 : std::sqrt(inliers.sse / static_cast<double>(inliers.indices.size()));
+  result.inliers = std::move(inliers.indices);
 
   // Points on one plane must mostly lie on the circle: a few grid points on some circle prove nothing.
   const double fraction = planar ? std::max(0.5, config.min_inlier_fraction) : config.min_inlier_fraction;

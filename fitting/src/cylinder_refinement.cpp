@@ -84,6 +84,19 @@ std::vector<double> residuals(const Points3& points, const std::vector<std::size
   return out;
 }
 
+InlierSet inliersWithin(const Points3& points, const Cylinder& c, double threshold, int num_threads) {
+  const Eigen::Vector3d d = c.axis.direction.normalized();
+  return blockedReduce<InlierSet>(points.size(), num_threads, [&](std::size_t begin, std::size_t end, InlierSet& out) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3d v = points[i] - c.axis.point;
+      const double e = (v - v.dot(d) * d).norm() - c.radius;
+      if (std::abs(e) > threshold) continue;
+      out.indices.push_back(i);
+      out.sse += e * e;
+    }
+  });
+}
+
 Refined refineCylinder(const Points3& points, const std::vector<std::size_t>& indices, const Cylinder& start,
                        int max_iterations, int num_threads) {
   Refined result;

@@ -29,6 +29,19 @@ Refined refineCylinder(const Points3& points, const std::vector<std::size_t>& in
 std::vector<double> residuals(const Points3& points, const std::vector<std::size_t>* indices, const Cylinder& c,
                               int num_threads);
 
+/// The points within `threshold` of the surface (ascending) and the sum of their squared distances, in one
+/// parallel pass with no per-point buffer.
+struct InlierSet {
+  std::vector<std::size_t> indices;
+  double sse = 0.0;
+  InlierSet& operator+=(const InlierSet& o) {
+    indices.insert(indices.end(), o.indices.begin(), o.indices.end());
+    sse += o.sse;
+    return *this;
+  }
+};
+InlierSet inliersWithin(const Points3& points, const Cylinder& c, double threshold, int num_threads);
+
 /// The axis point nearest `centroid`.
 Eigen::Vector3d pointNearest(const Axis& axis, const Eigen::Vector3d& centroid);
 

@@ -203,17 +203,20 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   poses::PoseEstimationResult estimated;
   for (int round = 0; round < 24; ++round) {  // refine where consecutive frames turn too far
     samples = curves::sampleParts(spline, parts, arc_steps);
-    if (config.project_to_surface) {  // onto the fitted surface: the report gives the largest move
-      Points3 positions;
+    if (config.project_to_surface) {  // onto the fitted surface, with the normals of the same fits
+      Points3 positions, b;
       for (const auto& sample : samples) positions.push_back(sample.p);
       const auto estimates = surface_normals->estimate(positions);
       report.max_projection = 0.0;
       for (std::size_t j = 0; j < samples.size(); ++j) {
         report.max_projection = std::max(report.max_projection, (estimates[j].projected - samples[j].p).norm());
         samples[j].p = estimates[j].projected;
+        b.push_back(estimates[j].normal);
       }
+      estimated = poses::estimatePoses(samples, report.closed, b, tangent);
+    } else {
+      estimated = poses::estimatePoses(samples, report.closed, normals, tangent);
     }
-    estimated = poses::estimatePoses(samples, report.closed, normals, tangent);
     if (!(config.max_angle_deg > 0.0)) break;
     const double limit = config.max_angle_deg * M_PI / 180.0;
     std::vector<double> worst(parts.size(), 0.0);  // largest turn / limit in each segment this round

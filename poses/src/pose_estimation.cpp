@@ -24,6 +24,15 @@ double rotationBetween(const Pose& a, const Pose& b) {
 
 PoseEstimationResult estimatePoses(const std::vector<curves::CurveSample>& samples, bool closed,
                                    const NormalSource& normals, TangentMethod tangent) {
+  Points3 positions;
+  positions.reserve(samples.size());
+  for (const auto& sample : samples) positions.push_back(sample.p);
+  return estimatePoses(samples, closed, normals.normalsAt(positions), tangent);
+}
+
+PoseEstimationResult estimatePoses(const std::vector<curves::CurveSample>& samples, bool closed, const Points3& b,
+                                   TangentMethod tangent) {
+  if (b.size() != samples.size()) throw ConfigError("pose estimation: one normal per sample");
   PoseEstimationResult result;
   if (samples.empty()) return result;
   Points3 positions;
@@ -35,7 +44,6 @@ PoseEstimationResult estimatePoses(const std::vector<curves::CurveSample>& sampl
   } else {  // departs from eq. (1)-(2): the exact derivative, so k does not depend on the step
     for (const auto& sample : samples) tangents.push_back(sample.d);
   }
-  const Points3 b = normals.normalsAt(positions);
   result.poses.reserve(samples.size());
   double max_correction = 0.0;
   for (std::size_t j = 0; j < samples.size(); ++j) {

@@ -3,6 +3,7 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/curves/curve_sampler.h"
 #include "spacecurve/fitting/spline_fitting.h"
+#include "spacecurve/fitting/spline_fitting_estimator.h"
 #include "support/curves_on_cylinder.h"
 
 namespace spacecurve::curves {
@@ -41,6 +42,46 @@ TEST(CurveSampler, OpenCurveEndsOnItsLastTarget) {
   EXPECT_LT((samples.back().p - knots.back()).norm(), 1e-12);
   EXPECT_NEAR(samples.back().s, spline.length(), 1e-12);
   EXPECT_THROW(sampleSubdivisions(spline, 0), ConfigError);
+}
+
+TEST(SplineFittingEstimator, FollowsTheCloudsIndicesAndFitsTheCircle) {
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (int i = 0; i < 32; ++i)
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(30 * std::cos(i * M_PI / 16)), static_cast<float>(30 * std::sin(i * M_PI / 16)), 0.f));
+  auto order = std::make_shared<pcl::Indices>();
+  for (int i = 31; i >= 0; --i) order->push_back(i);  // reversed travel
+  fitting::SplineFitting<pcl::PointXYZ> fitting;
+  fitting.setInputCloud(cloud);
+  fitting.setIndices(order);
+  fitting.setClosed(true);
+  const CubicSpline3 spline = fitting.fit();
+  ASSERT_EQ(spline.segmentCount(), 32u);
+  EXPECT_NEAR(spline.position(0, 0).x(), (*cloud)[31].x, 1e-6);
+  EXPECT_LT(spline.derivative(0, 0).y(), 0.0);  // clockwise, as the indices say
+  for (std::size_t i = 0; i < 32; ++i) EXPECT_NEAR(spline.position(i, 0.5).head<2>().norm(), 30.0, 1e-3);
+  fitting.setSmoothing(0.5);
+  EXPECT_NO_THROW(fitting.fit());
+}
+
+TEST(CurveSampler, StepAndChordToleranceHoldOnACircle) {
+  // A periodic spline through 24 points of a circle of radius 40; a chord c of the circle strays
+  // R - sqrt(R^2 - c^2 / 4) from it (the sagitta), which bounds the chord tolerance independently.
+  const double r = 40;
+  Points3 knots;
+  for (int i = 0; i < 24; ++i) knots.emplace_back(r * std::cos(i * M_PI / 12), r * std::sin(i * M_PI / 12), 0);
+  const CubicSpline3 spline = fitting::interpolateSpline(knots, {fitting::Parameterization::kChordLength, true});
+  SamplingConfig rules;
+  rules.subdivisions = 1;
+  rules.step = 2.0;
+  rules.chord_tolerance = 0.005;
+  const auto samples = CurveSampler(rules).sample(spline);
+  ASSERT_GT(samples.size(), 24u);
+  for (std::size_t j = 0; j < samples.size(); ++j) {
+    const double chord = (samples[(j + 1) % samples.size()].p - samples[j].p).norm();
+    EXPECT_LE(chord, 2.0 + 1e-9);
+    EXPECT_LE(r - std::sqrt(r * r - chord * chord / 4), 0.005 + 1e-4);  // + the spline's own 1e-4 error
+  }
+  EXPECT_THROW(CurveSampler(SamplingConfig{0, 0.0, 0.0}), ConfigError);
 }
 
 }  // namespace

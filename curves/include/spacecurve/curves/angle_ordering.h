@@ -34,6 +34,10 @@ struct CurveOrder {
   double median_step = 0.0;  ///< the median of those steps
 };
 
+/// Angle of `p` about `axis` in (-pi, pi]: atan2(y, x) for the z axis, else in the basis
+/// (`direction.unitOrthogonal()`, `direction x that`).
+double angleAbout(const Axis& axis, const Eigen::Vector3d& p);
+
 /// \brief Sorts by angle about the axis, counter-clockwise seen from the axis' tip (for z: atan2(y, x)).
 /// \details Closed curves start at the smallest angle in (-pi, pi]; open curves start right after the
 /// largest gap, so the gap is not bridged. Needs 2 points; none may lie on the axis.

@@ -47,7 +47,4 @@ struct CurveOrderingResult {
 /// gives their count and sizes); DegenerateError when all points coincide.
 CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingConfig& config = {});
 
-/// Angle of `p` about `axis` in (-pi, pi], in the basis orderByAngle uses (x, y for the z axis).
-double angleAbout(const Axis& axis, const Eigen::Vector3d& p);
-
 }  // namespace spacecurve::curves

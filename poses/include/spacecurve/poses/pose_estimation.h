@@ -32,6 +32,10 @@ PoseEstimationResult estimatePoses(const std::vector<curves::CurveSample>& sampl
                                    const NormalSource& normals,
                                    TangentMethod tangent = TangentMethod::kForwardDifference);
 
+/// \brief The same with the normals already known, one per sample (e.g. from SurfaceNormal::estimate).
+PoseEstimationResult estimatePoses(const std::vector<curves::CurveSample>& samples, bool closed, const Points3& normals,
+                                   TangentMethod tangent = TangentMethod::kForwardDifference);
+
 /// Angle of the rotation from one frame to the next, `acos((trace(Ra^T Rb) - 1) / 2)`, radians.
 double rotationBetween(const Pose& a, const Pose& b);
 
