@@ -8,9 +8,8 @@
 #include "spacecurve/common/statistics.h"
 
 namespace spacecurve::filters {
-double estimateTargetSpacing(const Points3& points, double min_gap_ratio) {
-  if (points.size() < 2) return 0.0;
-  const KdTree3 tree(points);
+namespace {
+double spacingWith(const Points3& points, const KdTree3& tree, double min_gap_ratio) {
   std::vector<double> distances;
   distances.reserve(2 * points.size());
   for (const auto& p : points) {
@@ -32,6 +31,12 @@ double estimateTargetSpacing(const Points3& points, double min_gap_ratio) {
   if (best_ratio < min_gap_ratio) split = 0;
   return median(std::vector<double>(distances.begin() + static_cast<std::ptrdiff_t>(split), distances.end()));
 }
+}  // namespace
+
+double estimateTargetSpacing(const Points3& points, double min_gap_ratio) {
+  if (points.size() < 2) return 0.0;
+  return spacingWith(points, KdTree3(points), min_gap_ratio);
+}
 
 double estimateMergeRadius(const Points3& points, double spacing_fraction) {
   return spacing_fraction * estimateTargetSpacing(points);
@@ -41,18 +46,17 @@ DuplicateMergeResult mergeDuplicates(const Points3& points, const DuplicateMerge
   if (config.radius < 0.0) throw ConfigError("merge radius must be >= 0 (0 = automatic)");
   if (!(config.spacing_fraction > 0.0)) throw ConfigError("merge spacing fraction must be > 0");
   DuplicateMergeResult result;
+  result.radius = config.radius;
   result.radius_automatic = config.radius == 0.0;
-  if (result.radius_automatic) {
-    result.spacing = estimateTargetSpacing(points);
-    result.radius = config.spacing_fraction * result.spacing;
-  } else {
-    result.radius = config.radius;
-  }
   if (points.empty()) return result;
+  const KdTree3 tree(points);  // one tree for the spacing and the merge
+  if (result.radius_automatic && points.size() >= 2) {
+    result.spacing = spacingWith(points, tree, kDuplicateGapRatio);
+    result.radius = config.spacing_fraction * result.spacing;
+  }
 
   DisjointSets sets(points.size());
   if (result.radius > 0.0) {
-    const KdTree3 tree(points);
     for (std::size_t i = 0; i < points.size(); ++i)
       for (const auto& n : tree.within(points[i], result.radius)) {
         if (n.index == i || n.distance >= result.radius) continue;  // strictly closer than the radius

@@ -34,7 +34,8 @@ struct DuplicateMergeResult {
 /// apart), so if the largest ratio between consecutive sorted distances is at least `min_gap_ratio`, the
 /// spacing is the median of the distances above that gap; otherwise (no duplicates) the median of all.
 /// Taking two neighbours keeps it right even when every target was seen twice. Returns 0 for < 2 points.
-double estimateTargetSpacing(const Points3& points, double min_gap_ratio = 8.0);
+inline constexpr double kDuplicateGapRatio = 8.0;  ///< the gap that separates duplicates from targets
+double estimateTargetSpacing(const Points3& points, double min_gap_ratio = kDuplicateGapRatio);
 
 /// \brief `spacing_fraction * estimateTargetSpacing(points)`.
 double estimateMergeRadius(const Points3& points, double spacing_fraction = 0.2);
