@@ -11,6 +11,7 @@ endif()
 
 option(SPACECURVE_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(SPACECURVE_BUILD_TESTS "Build the gtest suite" ON)
+option(SPACECURVE_BUILD_EXAMPLES "Build the example programs samples/NN_*.cpp (run by the tests)" ON)
 option(SPACECURVE_BUILD_BENCHMARKS "Build the benchmark programs (compare with PCL)" OFF)
 
 find_program(SPACECURVE_CCACHE ccache)
@@ -19,10 +20,13 @@ if(SPACECURVE_CCACHE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(PCL 1.12 REQUIRED COMPONENTS common io filters)
+# The PCL components the library uses; cmake/spacecurveConfig.cmake.in finds the same for consumers.
+set(SPACECURVE_PCL_COMPONENTS common io filters)
+find_package(PCL 1.12 REQUIRED COMPONENTS ${SPACECURVE_PCL_COMPONENTS})
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)  # spacecurve --config (tools/ only)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CGAL 5 REQUIRED)
@@ -44,6 +48,7 @@ add_library(spacecurve
   io/src/pcl_point_reader.cpp
   io/src/pcl_header_check.cpp
   io/src/pose_csv.cpp
+  io/src/point_writer.cpp
   filters/src/merge_duplicates.cpp
   filters/src/radial_outlier_rule.cpp
   filters/src/filters_instantiate.cpp
@@ -70,12 +75,13 @@ add_library(spacecurve::spacecurve ALIAS spacecurve)
 foreach(module ${SPACECURVE_MODULES})
   target_include_directories(spacecurve PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${module}/include>)
 endforeach()
-# PCL's headers are not ours to warn about.
-target_include_directories(spacecurve SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+# PCL's headers are not ours to warn about. PCL's imported targets (pcl_common, ...) carry its include dirs
+# and definitions, so the installed package need not name them.
+target_include_directories(spacecurve SYSTEM PUBLIC "$<BUILD_INTERFACE:${PCL_INCLUDE_DIRS}>")
 target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
-target_compile_definitions(spacecurve PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL)
 spacecurve_warnings(spacecurve)
+include(cmake/spacecurve_package.cmake)
 
 add_subdirectory(tools)
 if(SPACECURVE_BUILD_BENCHMARKS)
@@ -85,4 +91,7 @@ endif()
 if(SPACECURVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SPACECURVE_BUILD_EXAMPLES)
+  add_subdirectory(samples)
 endif()

@@ -47,6 +47,17 @@ spacecurve_test(test_planner
   planner/test_general_curves.cpp
   planner/test_surface_method.cpp)
 spacecurve_test(test_cli
-  cli/test_cli.cpp)
+  cli/test_cli.cpp
+  cli/test_cli_convert.cpp
+  cli/test_cli_config.cpp)
 add_dependencies(test_cli spacecurve_cli)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)
+
+# The CMake package: install into a temporary prefix, build and run samples/consumer/ against it.
+find_program(SPACECURVE_CONSUMER_LAUNCHER ccache)
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer -DLAUNCHER=${SPACECURVE_CONSUMER_LAUNCHER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)

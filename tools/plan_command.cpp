@@ -5,6 +5,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "spacecurve/common/error.h"
 #include "text_lists.h"
@@ -20,6 +21,8 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
       "Examples:\n"
       "  spacecurve plan samples/seed_table1.tsv -o poses.csv --report report.json\n"
       "  spacecurve plan samples/seed_table1.tsv --method paper -o poses.csv --report report.json\n"
+      "  spacecurve plan --config plan.yaml   (any option below from a YAML map, e.g. 'subdivisions: 20';\n"
+      "                                        the command line overrides the file)\n"
       "Output columns: index,segment,u,s,x,y,z,kx,ky,kz,mx,my,mz,bx,by,bz,qw,qx,qy,qz");
   cmd->add_option("input", o.input, "Target points: .csv .txt .tsv .xyz .pcd .ply")->required();
   cmd->add_option("-o,--output", o.output, "Pose CSV to write (default: standard output)");
@@ -106,7 +109,13 @@ void runPlan(PlanOptions& o) {
   }
   if (!o.report.empty()) {
     report.emplace(o.report);
-    report->stream() << planner::reportToJson(result.report);
+    if (o.effective_config.empty()) {
+      report->stream() << planner::reportToJson(result.report);
+    } else {  // the options in force, as given, read from --config or defaulted
+      nlohmann::ordered_json j = nlohmann::ordered_json::parse(planner::reportToJson(result.report));
+      j["config"] = nlohmann::ordered_json::parse(o.effective_config);
+      report->stream() << j.dump(2) << "\n";
+    }
   }
   if (csv) csv->finish();  // both written and synced before either appears
   if (report) report->finish();

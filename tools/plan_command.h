@@ -25,6 +25,7 @@ struct PlanOptions {
   std::string viewpoint;
   planner::PlannerConfig config;
   CylinderOptions cylinder;
+  std::string effective_config;  ///< JSON object echoed in the report as "config" (yaml_config.h); may be empty
 };
 
 /// Registers the subcommand; `options` must outlive the app.

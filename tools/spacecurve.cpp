@@ -5,21 +5,36 @@
 #include <CLI/CLI.hpp>
 #include <pcl/console/print.h>
 
+#include "convert_command.h"
 #include "fit_cylinder_command.h"
 #include "plan_command.h"
+#include "yaml_config.h"
 #include "spacecurve/common/error.h"
+#include "spacecurve/version.h"
 
 int main(int argc, char** argv) {
   using spacecurve::ExitCode;
   CLI::App app{"spacecurve: robot tool poses along space curves through measured target points"};
-  app.footer("Run 'spacecurve <command> --help' for a command's options and an example.");
+  app.footer(
+      "Examples:\n"
+      "  spacecurve plan samples/seed_table1.tsv -o poses.csv --report report.json\n"
+      "  spacecurve fit-cylinder samples/table_scene_mug_stereo_textured.pcd --remove-planes 2 --radius-max 0.1\n"
+      "  spacecurve convert samples/seed_table1.tsv table1.pcd\n"
+      "  spacecurve plan --config plan.yaml\n"
+      "Run 'spacecurve <command> --help' for a command's options and an example.");
   app.require_subcommand(1);
+  app.set_version_flag("--version", "spacecurve " SPACECURVE_VERSION);
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Let PCL print its own messages");
   spacecurve::tools::PlanOptions plan_options;
   CLI::App* plan = spacecurve::tools::addPlanCommand(app, plan_options);
   spacecurve::tools::FitCylinderOptions fit_options;
   CLI::App* fit = spacecurve::tools::addFitCylinderCommand(app, fit_options);
+  plan->fallthrough();  // `spacecurve plan --config plan.yaml`: --config belongs to the top-level app
+  fit->fallthrough();
+  const auto yaml = spacecurve::tools::addYamlConfig(app);
+  spacecurve::tools::ConvertOptions convert_options;
+  CLI::App* convert = spacecurve::tools::addConvertCommand(app, convert_options);
 
   try {
     app.parse(argc, argv);
@@ -27,17 +42,24 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const spacecurve::tools::ConfigFileError& e) {
+    std::cerr << "spacecurve: error: " << e.what() << "\n";
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    std::cerr << "spacecurve: error: " << e.what() << " (see --help)\n";
+    std::cerr << "spacecurve: error: " << yaml->locate(e.what()) << " (see --help)\n";
     return static_cast<int>(ExitCode::kUsage);
   }
+  if (plan->parsed()) plan_options.effective_config = spacecurve::tools::effectiveConfig(*plan, *yaml).dump();
   // PCL's readers print their own complaints; ours are clearer and come as one line.
   pcl::console::setVerbosityLevel(verbose ? pcl::console::L_INFO : pcl::console::L_ALWAYS);
   try {
     if (plan->parsed()) spacecurve::tools::runPlan(plan_options);
     if (fit->parsed()) spacecurve::tools::runFitCylinder(fit_options);
+    if (convert->parsed()) spacecurve::tools::runConvert(convert_options);
   } catch (const spacecurve::Error& e) {
-    std::cerr << "spacecurve: error: " << e.what() << "\n";
+    std::cerr << "spacecurve: error: " << yaml->locate(e.what()) << "\n";
     return static_cast<int>(e.exitCode());
   } catch (const std::exception& e) {
     std::cerr << "spacecurve: internal error: " << e.what() << "\n";

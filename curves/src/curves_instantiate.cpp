@@ -1,9 +1,8 @@
-// The one place where the PCL-style curve classes are instantiated for the common point types.
+// The one place where the PCL-style curve classes are instantiated for every type of
+// SPACECURVE_POINT_TYPES (common/include/spacecurve/common/point_types.h).
 #include "spacecurve/curves/impl/curve_ordering_estimator.hpp"
 
 namespace spacecurve::curves {
-template class CurveOrdering<pcl::PointXYZ>;
-template class CurveOrdering<pcl::PointXYZI>;
-template class CurveOrdering<pcl::PointXYZRGB>;
-template class CurveOrdering<pcl::PointNormal>;
+#define SPACECURVE_INSTANTIATE_CURVE_ORDERING(T) template class CurveOrdering<T>;
+SPACECURVE_FOR_EACH_POINT_TYPE(SPACECURVE_INSTANTIATE_CURVE_ORDERING)
 }  // namespace spacecurve::curves

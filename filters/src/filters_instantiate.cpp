@@ -1,14 +1,11 @@
-// The one place where the PCL-style filters are instantiated for the common point types.
+// The one place where the PCL-style filters are instantiated for every type of
+// SPACECURVE_POINT_TYPES (common/include/spacecurve/common/point_types.h).
 #include "spacecurve/filters/impl/duplicate_merge.hpp"
 #include "spacecurve/filters/impl/surface_distance_filter.hpp"
 
 namespace spacecurve::filters {
-template class DuplicateMerge<pcl::PointXYZ>;
-template class DuplicateMerge<pcl::PointXYZI>;
-template class DuplicateMerge<pcl::PointXYZRGB>;
-template class DuplicateMerge<pcl::PointNormal>;
-template class SurfaceDistanceFilter<pcl::PointXYZ>;
-template class SurfaceDistanceFilter<pcl::PointXYZI>;
-template class SurfaceDistanceFilter<pcl::PointXYZRGB>;
-template class SurfaceDistanceFilter<pcl::PointNormal>;
+#define SPACECURVE_INSTANTIATE_DUPLICATE_MERGE(T) template class DuplicateMerge<T>;
+SPACECURVE_FOR_EACH_POINT_TYPE(SPACECURVE_INSTANTIATE_DUPLICATE_MERGE)
+#define SPACECURVE_INSTANTIATE_SURFACE_DISTANCE_FILTER(T) template class SurfaceDistanceFilter<T>;
+SPACECURVE_FOR_EACH_POINT_TYPE(SPACECURVE_INSTANTIATE_SURFACE_DISTANCE_FILTER)
 }  // namespace spacecurve::filters

@@ -1,9 +1,12 @@
-// The one place where the PCL-style fitting classes are instantiated for the common point types.
+// The one place where the PCL-style fitting classes are instantiated for every type of
+// SPACECURVE_POINT_TYPES (common/include/spacecurve/common/point_types.h).
 #include "spacecurve/fitting/impl/cylinder_segmentation.hpp"
+#include "spacecurve/fitting/spline_fitting_estimator.h"
 
 namespace spacecurve::fitting {
-template class CylinderSegmentation<pcl::PointXYZ>;
-template class CylinderSegmentation<pcl::PointXYZI>;
-template class CylinderSegmentation<pcl::PointXYZRGB>;
-template class CylinderSegmentation<pcl::PointNormal>;
+#define SPACECURVE_INSTANTIATE_CYLINDER_SEGMENTATION(T) template class CylinderSegmentation<T>;
+SPACECURVE_FOR_EACH_POINT_TYPE(SPACECURVE_INSTANTIATE_CYLINDER_SEGMENTATION)
+// SplineFitting is defined in its header; instantiating it here checks it compiles for every type.
+#define SPACECURVE_INSTANTIATE_SPLINE_FITTING(T) template class SplineFitting<T>;
+SPACECURVE_FOR_EACH_POINT_TYPE(SPACECURVE_INSTANTIATE_SPLINE_FITTING)
 }  // namespace spacecurve::fitting

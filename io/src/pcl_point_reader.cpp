@@ -1,5 +1,8 @@
 // PCD and PLY through PCL's readers, into PCL-free PointSet.
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <cstring>
 
 #include <pcl/PCLPointCloud2.h>
@@ -40,7 +43,60 @@ double readValue(const std::uint8_t* at, std::uint8_t datatype) {
   return v;
 }
 
-PointSet fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path) {
+// An optional float or double field (normals, intensity); nullopt when absent or of another type.
+std::optional<FieldView> optionalField(const pcl::PCLPointCloud2& blob, const std::string& name) {
+  for (const auto& f : blob.fields)
+    if (f.name == name && f.count == 1 &&
+        (f.datatype == pcl::PCLPointField::FLOAT32 || f.datatype == pcl::PCLPointField::FLOAT64))
+      return FieldView{f.offset, f.datatype};
+  return std::nullopt;
+}
+
+// PCL's packed colour: a 4-byte `rgb` or `rgba` field (float or uint32), bytes b, g, r, a.
+std::optional<std::size_t> colourField(const pcl::PCLPointCloud2& blob) {
+  for (const auto& f : blob.fields)
+    if ((f.name == "rgb" || f.name == "rgba") && f.count == 1 &&
+        (f.datatype == pcl::PCLPointField::FLOAT32 || f.datatype == pcl::PCLPointField::UINT32 ||
+         f.datatype == pcl::PCLPointField::INT32))
+      return f.offset;
+  return std::nullopt;
+}
+
+// The attributes of ReadOptions::attributes: fields that are missing are left out.
+struct AttributeFields {
+  std::optional<std::array<FieldView, 3>> normal;
+  std::optional<FieldView> intensity;
+  std::optional<std::size_t> rgb;
+};
+
+AttributeFields attributeFields(const pcl::PCLPointCloud2& blob) {
+  AttributeFields a;
+  const auto nx = optionalField(blob, "normal_x"), ny = optionalField(blob, "normal_y"),
+             nz = optionalField(blob, "normal_z");
+  if (nx && ny && nz) a.normal = std::array<FieldView, 3>{*nx, *ny, *nz};
+  a.intensity = optionalField(blob, "intensity");
+  a.rgb = colourField(blob);
+  return a;
+}
+
+void readAttributes(const std::uint8_t* point, const AttributeFields& a, PointSet& set) {
+  if (a.normal) {
+    Eigen::Vector3d n;
+    for (int k = 0; k < 3; ++k) {
+      const FieldView& f = (*a.normal)[static_cast<std::size_t>(k)];
+      n[k] = readValue(point + f.offset, f.datatype);
+    }
+    set.normals.push_back(n);
+  }
+  if (a.intensity)
+    set.intensity.push_back(static_cast<float>(readValue(point + a.intensity->offset, a.intensity->datatype)));
+  if (a.rgb) {
+    const std::uint8_t* c = point + *a.rgb;
+    set.rgb.push_back({c[2], c[1], c[0]});
+  }
+}
+
+PointSet fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path, const ReadOptions& options) {
   const std::array<FieldView, 3> fields{findField(blob, "x", path), findField(blob, "y", path),
                                         findField(blob, "z", path)};
   const std::size_t count = static_cast<std::size_t>(blob.width) * blob.height;
@@ -49,6 +105,9 @@ PointSet fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path) {
   PointSet set;
   set.source = path;
   set.points.reserve(count);
+  set.single_precision = std::all_of(fields.begin(), fields.end(),
+                                     [](const FieldView& f) { return f.datatype == pcl::PCLPointField::FLOAT32; });
+  const AttributeFields attributes = options.attributes ? attributeFields(blob) : AttributeFields{};
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint8_t* point = blob.data.data() + i * blob.point_step;
     Eigen::Vector3d p;
@@ -58,6 +117,7 @@ PointSet fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path) {
       continue;
     }
     set.points.push_back(p);
+    readAttributes(point, attributes, set);
   }
   set.group.assign(set.points.size(), 0);
   if (set.points.empty())
@@ -69,7 +129,7 @@ PointSet fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path) {
 
 }  // namespace
 
-PointSet readPclPoints(const std::string& path) {
+PointSet readPclPoints(const std::string& path, const ReadOptions& options) {
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
@@ -97,7 +157,7 @@ PointSet readPclPoints(const std::string& path) {
   if (status < 0)
     throw InputError(path, 0, 0, is_ply ? "not a readable PLY file; expected a PLY with x,y,z vertices"
                                         : "not a readable PCD file; expected a PCD with x,y,z fields");
-  PointSet set = fromBlob(blob, path);
+  PointSet set = fromBlob(blob, path, options);
   if (origin.head<3>().squaredNorm() > 0) set.viewpoint = origin.head<3>().cast<double>();
   return set;
 }

@@ -51,7 +51,7 @@ PointSet readPoints(const std::string& path, const ReadOptions& options) {
   if (ext == ".pcd" || ext == ".ply") {
     if (!options.columns.empty())
       throw ConfigError("--columns applies to text files only; " + path + " is " + ext);
-    return readPclPoints(path);
+    return readPclPoints(path, options);
   }
   throw InputError(path, 0, 0,
                    "unknown extension '" + ext + "'; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");

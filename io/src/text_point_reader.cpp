@@ -4,6 +4,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -177,6 +179,64 @@ void checkText(std::string_view text, const std::string& name) {
   }
 }
 
+// Columns of the optional attributes (normals, intensity, colour) named by the header; -1 where absent.
+struct AttributeColumns {
+  std::array<long, 3> normal{-1, -1, -1};
+  long intensity = -1;
+  std::array<long, 3> rgb{-1, -1, -1};
+};
+
+long columnOf(const std::vector<std::string>& header, std::initializer_list<const char*> names) {
+  for (const char* n : names) {
+    const auto it = std::find(header.begin(), header.end(), n);
+    if (it != header.end()) return static_cast<long>(it - header.begin());
+  }
+  return -1;
+}
+
+AttributeColumns attributeColumns(const std::vector<std::string>& header) {
+  AttributeColumns c;
+  c.normal = {columnOf(header, {"nx", "normal_x"}), columnOf(header, {"ny", "normal_y"}),
+              columnOf(header, {"nz", "normal_z"})};
+  if (std::find(c.normal.begin(), c.normal.end(), -1) != c.normal.end()) c.normal = {-1, -1, -1};
+  c.intensity = columnOf(header, {"intensity", "i"});
+  c.rgb = {columnOf(header, {"r", "red"}), columnOf(header, {"g", "green"}), columnOf(header, {"b", "blue"})};
+  if (std::find(c.rgb.begin(), c.rgb.end(), -1) != c.rgb.end()) c.rgb = {-1, -1, -1};
+  return c;
+}
+
+double attributeValue(const std::vector<Field>& fields, long column, const std::string& name, std::size_t line,
+                      const char* what) {
+  const Field& f = fields[static_cast<std::size_t>(column)];
+  double v = 0;
+  if (!parseNumber(f.text, v) || !std::isfinite(v))
+    throw InputError(name, line, f.column, "'" + std::string(f.text) + "' is not a number; expected a finite " + what);
+  return v;
+}
+
+void readAttributes(const std::vector<Field>& fields, const AttributeColumns& c, const std::string& name,
+                    std::size_t line, PointSet& set) {
+  if (c.normal[0] >= 0) {
+    Eigen::Vector3d n;
+    for (int k = 0; k < 3; ++k) n[k] = attributeValue(fields, c.normal[static_cast<std::size_t>(k)], name, line, "normal");
+    set.normals.push_back(n);
+  }
+  if (c.intensity >= 0)
+    set.intensity.push_back(static_cast<float>(attributeValue(fields, c.intensity, name, line, "intensity")));
+  if (c.rgb[0] >= 0) {
+    std::array<std::uint8_t, 3> rgb{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double v = attributeValue(fields, c.rgb[k], name, line, "colour");
+      if (v < 0 || v > 255 || v != std::floor(v))
+        throw InputError(name, line, fields[static_cast<std::size_t>(c.rgb[k])].column,
+                         "colour '" + std::string(fields[static_cast<std::size_t>(c.rgb[k])].text) +
+                             "' is out of range; expected an integer 0-255");
+      rgb[k] = static_cast<std::uint8_t>(v);
+    }
+    set.rgb.push_back(rgb);
+  }
+}
+
 }  // namespace
 
 PointSet parseTextPoints(std::string_view text, const std::string& name, const ReadOptions& options) {
@@ -219,6 +279,9 @@ PointSet parseTextPoints(std::string_view text, const std::string& name, const R
   PointSet set;
   set.source = name;
   set.group_count = selection.size();
+  // Attributes only for a single group named by its header (a two-group file has no one set of them).
+  AttributeColumns attributes;
+  if (options.attributes && has_header && selection.size() == 1) attributes = attributeColumns(header);
   std::vector<Points3> groups(selection.size());
   for (std::size_t l = has_header ? 1 : 0; l < lines.size(); ++l) {
     const Line& line = lines[l];
@@ -241,6 +304,7 @@ PointSet parseTextPoints(std::string_view text, const std::string& name, const R
       }
       groups[g].push_back(p);
     }
+    readAttributes(fields, attributes, name, line.number, set);
   }
   if (groups.front().empty())
     throw InputError(name, 0, 0, "header only, no data rows; expected rows of x,y,z numbers");

@@ -7,6 +7,7 @@
 #include <pcl/point_types.h>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/point_types.h"
 #include "spacecurve/curves/curve_ordering.h"
 #include "spacecurve/curves/curve_ordering_estimator.h"
 
@@ -132,11 +133,22 @@ TEST(CurveOrdering, RejectsCoincidentAndTooFewPoints) {
   EXPECT_THROW(orderAlongCurve({{1, 2, 3}}), DataError);
 }
 
-TEST(CurveOrderingEstimator, IndicesReferToTheCloud) {
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (int i : {3, 0, 4, 1, 2}) cloud->push_back(pcl::PointXYZ(static_cast<float>(i), 0.f, 0.f));
-  cloud->push_back(pcl::PointXYZ(std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f));
-  CurveOrdering<pcl::PointXYZ> ordering;
+template <typename PointT>
+class CurveOrderingTyped : public ::testing::Test {};
+using PointTypes = ::testing::Types<SPACECURVE_POINT_TYPES>;
+TYPED_TEST_SUITE(CurveOrderingTyped, PointTypes);
+
+// Five points on a line, shuffled, and a NaN point: the order is the line's, by index into the cloud.
+TYPED_TEST(CurveOrderingTyped, IndicesReferToTheCloud) {
+  auto cloud = std::make_shared<pcl::PointCloud<TypeParam>>();
+  for (float x : {3.f, 0.f, 4.f, 1.f, 2.f, std::numeric_limits<float>::quiet_NaN()}) {
+    TypeParam p;
+    p.x = x;
+    p.y = 0.f;
+    p.z = 0.f;
+    cloud->push_back(p);
+  }
+  CurveOrdering<TypeParam> ordering;
   ordering.setInputCloud(cloud);
   pcl::Indices order;
   EXPECT_FALSE(ordering.compute(order));

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/point_types.h"
 #include "spacecurve/curves/curve_sampler.h"
 #include "spacecurve/fitting/spline_fitting.h"
 #include "spacecurve/fitting/spline_fitting_estimator.h"
@@ -44,13 +45,23 @@ TEST(CurveSampler, OpenCurveEndsOnItsLastTarget) {
   EXPECT_THROW(sampleSubdivisions(spline, 0), ConfigError);
 }
 
-TEST(SplineFittingEstimator, FollowsTheCloudsIndicesAndFitsTheCircle) {
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (int i = 0; i < 32; ++i)
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(30 * std::cos(i * M_PI / 16)), static_cast<float>(30 * std::sin(i * M_PI / 16)), 0.f));
+template <typename PointT>
+class SplineFittingTyped : public ::testing::Test {};
+using PointTypes = ::testing::Types<SPACECURVE_POINT_TYPES>;
+TYPED_TEST_SUITE(SplineFittingTyped, PointTypes);
+
+TYPED_TEST(SplineFittingTyped, FollowsTheCloudsIndicesAndFitsTheCircle) {
+  auto cloud = std::make_shared<pcl::PointCloud<TypeParam>>();
+  for (int i = 0; i < 32; ++i) {
+    TypeParam p;
+    p.x = static_cast<float>(30 * std::cos(i * M_PI / 16));
+    p.y = static_cast<float>(30 * std::sin(i * M_PI / 16));
+    p.z = 0.f;
+    cloud->push_back(p);
+  }
   auto order = std::make_shared<pcl::Indices>();
   for (int i = 31; i >= 0; --i) order->push_back(i);  // reversed travel
-  fitting::SplineFitting<pcl::PointXYZ> fitting;
+  fitting::SplineFitting<TypeParam> fitting;
   fitting.setInputCloud(cloud);
   fitting.setIndices(order);
   fitting.setClosed(true);
@@ -59,8 +70,13 @@ TEST(SplineFittingEstimator, FollowsTheCloudsIndicesAndFitsTheCircle) {
   EXPECT_NEAR(spline.position(0, 0).x(), (*cloud)[31].x, 1e-6);
   EXPECT_LT(spline.derivative(0, 0).y(), 0.0);  // clockwise, as the indices say
   for (std::size_t i = 0; i < 32; ++i) EXPECT_NEAR(spline.position(i, 0.5).head<2>().norm(), 30.0, 1e-3);
+  // Smoothing within 0.5 of the targets: every knot of the smoothed curve is within 0.5 of its target.
   fitting.setSmoothing(0.5);
-  EXPECT_NO_THROW(fitting.fit());
+  const CubicSpline3 smooth = fitting.fit();
+  for (std::size_t i = 0; i < 32; ++i) {
+    const auto& q = (*cloud)[static_cast<std::size_t>((*order)[i])];
+    EXPECT_LE((smooth.position(i, 0) - Eigen::Vector3d(q.x, q.y, q.z)).norm(), 0.5 + 1e-9);
+  }
 }
 
 TEST(CurveSampler, StepAndChordToleranceHoldOnACircle) {

@@ -2,6 +2,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include "spacecurve/common/point_types.h"
 #include "spacecurve/filters/duplicate_merge.h"
 
 namespace spacecurve::filters {
@@ -9,7 +10,7 @@ namespace {
 
 template <typename PointT>
 class DuplicateMergeTyped : public ::testing::Test {};
-using PointTypes = ::testing::Types<pcl::PointXYZ, pcl::PointXYZI, pcl::PointXYZRGB, pcl::PointNormal>;
+using PointTypes = ::testing::Types<SPACECURVE_POINT_TYPES>;
 TYPED_TEST_SUITE(DuplicateMergeTyped, PointTypes);
 
 TYPED_TEST(DuplicateMergeTyped, MergesPairsAndHonoursIndices) {

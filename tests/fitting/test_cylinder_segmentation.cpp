@@ -5,6 +5,7 @@
 #include <pcl/point_types.h>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/point_types.h"
 #include "spacecurve/filters/surface_distance_filter.h"
 #include "spacecurve/fitting/cylinder_segmentation.h"
 #include "support/cylinder_scenes.h"
@@ -34,7 +35,7 @@ typename pcl::PointCloud<PointT>::Ptr toCloud(const test::Scene& scene, const te
 
 template <typename PointT>
 class CylinderSegmentationTyped : public ::testing::Test {};
-using PointTypes = ::testing::Types<pcl::PointXYZ, pcl::PointXYZI, pcl::PointXYZRGB, pcl::PointNormal>;
+using PointTypes = ::testing::Types<SPACECURVE_POINT_TYPES>;
 TYPED_TEST_SUITE(CylinderSegmentationTyped, PointTypes);
 
 TYPED_TEST(CylinderSegmentationTyped, SegmentsAndFiltersByIndices) {

@@ -6,6 +6,7 @@
 #include <pcl/point_types.h>
 
 #include "spacecurve/curves/curve_ordering.h"
+#include "spacecurve/common/point_types.h"
 
 namespace spacecurve::curves {
 
@@ -37,9 +38,8 @@ class CurveOrdering : public pcl::PCLBase<PointT> {
   CurveOrderingConfig config_;
 };
 
-extern template class CurveOrdering<pcl::PointXYZ>;
-extern template class CurveOrdering<pcl::PointXYZI>;
-extern template class CurveOrdering<pcl::PointXYZRGB>;
-extern template class CurveOrdering<pcl::PointNormal>;
+#define SPACECURVE_DECLARE_CURVE_ORDERING(T) extern template class CurveOrdering<T>;
+SPACECURVE_FOR_EACH_POINT_TYPE(SPACECURVE_DECLARE_CURVE_ORDERING)
+#undef SPACECURVE_DECLARE_CURVE_ORDERING
 
 }  // namespace spacecurve::curves

@@ -9,6 +9,7 @@
 #include <pcl/point_types.h>
 
 #include "spacecurve/filters/merge_duplicates.h"
+#include "spacecurve/common/point_types.h"
 
 namespace spacecurve::filters {
 
@@ -58,9 +59,8 @@ class DuplicateMerge : public pcl::Filter<PointT> {
   std::vector<pcl::Indices> clusters_;
 };
 
-extern template class DuplicateMerge<pcl::PointXYZ>;
-extern template class DuplicateMerge<pcl::PointXYZI>;
-extern template class DuplicateMerge<pcl::PointXYZRGB>;
-extern template class DuplicateMerge<pcl::PointNormal>;
+#define SPACECURVE_DECLARE_DUPLICATE_MERGE(T) extern template class DuplicateMerge<T>;
+SPACECURVE_FOR_EACH_POINT_TYPE(SPACECURVE_DECLARE_DUPLICATE_MERGE)
+#undef SPACECURVE_DECLARE_DUPLICATE_MERGE
 
 }  // namespace spacecurve::filters

@@ -6,6 +6,7 @@
 #include <pcl/point_types.h>
 
 #include "spacecurve/fitting/cylinder_model.h"
+#include "spacecurve/common/point_types.h"
 
 namespace spacecurve::filters {
 
@@ -42,9 +43,8 @@ class SurfaceDistanceFilter : public pcl::FilterIndices<PointT> {
   double distance_ = 0.0;
 };
 
-extern template class SurfaceDistanceFilter<pcl::PointXYZ>;
-extern template class SurfaceDistanceFilter<pcl::PointXYZI>;
-extern template class SurfaceDistanceFilter<pcl::PointXYZRGB>;
-extern template class SurfaceDistanceFilter<pcl::PointNormal>;
+#define SPACECURVE_DECLARE_SURFACE_DISTANCE_FILTER(T) extern template class SurfaceDistanceFilter<T>;
+SPACECURVE_FOR_EACH_POINT_TYPE(SPACECURVE_DECLARE_SURFACE_DISTANCE_FILTER)
+#undef SPACECURVE_DECLARE_SURFACE_DISTANCE_FILTER
 
 }  // namespace spacecurve::filters

@@ -9,6 +9,7 @@
 #include <pcl/point_types.h>
 
 #include "spacecurve/fitting/cylinder_fit.h"
+#include "spacecurve/common/point_types.h"
 
 namespace spacecurve::fitting {
 
@@ -60,9 +61,8 @@ class CylinderSegmentation : public pcl::PCLBase<PointT> {
   CylinderFitConfig config_;
 };
 
-extern template class CylinderSegmentation<pcl::PointXYZ>;
-extern template class CylinderSegmentation<pcl::PointXYZI>;
-extern template class CylinderSegmentation<pcl::PointXYZRGB>;
-extern template class CylinderSegmentation<pcl::PointNormal>;
+#define SPACECURVE_DECLARE_CYLINDER_SEGMENTATION(T) extern template class CylinderSegmentation<T>;
+SPACECURVE_FOR_EACH_POINT_TYPE(SPACECURVE_DECLARE_CYLINDER_SEGMENTATION)
+#undef SPACECURVE_DECLARE_CYLINDER_SEGMENTATION
 
 }  // namespace spacecurve::fitting

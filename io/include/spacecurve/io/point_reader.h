@@ -16,6 +16,8 @@ struct ReadOptions {
   /// column indices (`3`, `4`, `5`). Empty: the header's `x`, `y`, `z` fields, or the only three columns
   /// of a headerless file. A headerless file with other than three columns needs this.
   std::vector<std::string> columns;
+  /// Also read normals, intensity and colour where the file has them (see PointSet); off for planning.
+  bool attributes = false;
 };
 
 /// \brief Reads the points of `path`, choosing the reader by extension.
@@ -33,6 +35,6 @@ PointSet readPoints(const std::string& path, const ReadOptions& options = {});
 PointSet parseTextPoints(std::string_view text, const std::string& name, const ReadOptions& options = {});
 
 /// \brief Reads a `.pcd` or `.ply` file through PCL (fields `x`, `y`, `z` of type float or double).
-PointSet readPclPoints(const std::string& path);
+PointSet readPclPoints(const std::string& path, const ReadOptions& options = {});
 
 }  // namespace spacecurve::io

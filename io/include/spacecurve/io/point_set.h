@@ -2,7 +2,9 @@
 /// \file point_set.h
 /// \brief What a point reader returns: the points plus what it did to get them.
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +26,15 @@ struct PointSet {
   std::optional<Eigen::Vector3d> viewpoint;
   /// The file the points came from, as given.
   std::string source;
+  /// Per-point attributes, read only with ReadOptions::attributes (`spacecurve convert`); each is empty or
+  /// holds one entry per point. Text headers: `nx,ny,nz` or `normal_x,normal_y,normal_z`, `intensity`,
+  /// `r,g,b` or `red,green,blue` (0-255); PCD/PLY fields `normal_x..z`, `intensity`, `rgb`/`rgba`.
+  Points3 normals;
+  std::vector<float> intensity;
+  std::vector<std::array<std::uint8_t, 3>> rgb;
+  /// The coordinates were stored as float32 (PCD/PLY float fields): text writers then print the shortest
+  /// decimal that reads back to the same float, rather than to the same double.
+  bool single_precision = false;
 };
 
 }  // namespace spacecurve::io

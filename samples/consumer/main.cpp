@@ -1,0 +1,35 @@
+// A PCL application using an installed spacecurve: a cylinder of radius 0.05 about a tilted axis,
+// sampled along a wavy curve, recovered by spacecurve::fitting::CylinderSegmentation.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include "spacecurve/fitting/cylinder_segmentation.h"
+#include "spacecurve/version.h"
+
+int main() {
+  const Eigen::Vector3d axis_point(0.1, -0.2, 0.3);
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.0, 0.6, 0.8);  // unit
+  const Eigen::Vector3d u = Eigen::Vector3d::UnitX(), v = axis.cross(u);
+  const double radius = 0.05;
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (int i = 0; i < 60; ++i) {
+    const double t = 2.0 * M_PI * i / 60.0;
+    const Eigen::Vector3d p =
+        axis_point + radius * (std::cos(t) * u + std::sin(t) * v) + 0.02 * std::sin(3.0 * t) * axis;
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  }
+  spacecurve::fitting::CylinderSegmentation<pcl::PointXYZ> seg;
+  seg.setInputCloud(cloud);
+  seg.setRadiusLimits(0.01, 0.2);
+  pcl::PointIndices inliers;
+  spacecurve::fitting::CylinderModel model;
+  seg.segment(inliers, model);
+  const double angle_deg = std::acos(std::min(1.0, std::abs(model.axis.direction.dot(axis)))) * 180.0 / M_PI;
+  std::printf("spacecurve %s: radius %.4f, axis off by %.3f deg, %zu of %zu inliers\n", SPACECURVE_VERSION,
+              model.radius, angle_deg, inliers.indices.size(), cloud->size());
+  return 0;
+}

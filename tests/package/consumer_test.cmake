@@ -1,0 +1,53 @@
+# ctest: installs the build into a fresh temporary prefix, then configures, builds and runs the out-of-tree
+# consumer samples/consumer/ against it, as an application on another machine would.
+#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DLAUNCHER=ccache] -P consumer_test.cmake
+foreach(var BUILD_DIR SOURCE_DIR WORK_DIR)
+  if(NOT ${var})
+    message(FATAL_ERROR "consumer_test: ${var} is not set")
+  endif()
+endforeach()
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    string(REPLACE ";" " " cmd "${ARGN}")
+    message(FATAL_ERROR "consumer_test: '${cmd}' failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+set(prefix ${WORK_DIR}/prefix)
+file(REMOVE_RECURSE ${WORK_DIR})
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+foreach(installed lib/cmake/spacecurve/spacecurveConfig.cmake lib/cmake/spacecurve/spacecurveConfigVersion.cmake
+                  include/spacecurve/fitting/cylinder_segmentation.h include/spacecurve/version.h bin/spacecurve)
+  if(NOT EXISTS ${prefix}/${installed})
+    message(FATAL_ERROR "consumer_test: the install has no ${installed}")
+  endif()
+endforeach()
+
+set(launcher "")
+if(LAUNCHER)
+  set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+endif()
+# Only the prefix is searched: nothing of the source or build tree can stand in for the install.
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/samples/consumer -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF ${launcher})
+file(STRINGS ${WORK_DIR}/build/CMakeCache.txt found REGEX "^spacecurve_DIR:")
+if(NOT found STREQUAL "spacecurve_DIR:PATH=${prefix}/lib/cmake/spacecurve")
+  message(FATAL_ERROR "consumer_test: spacecurve was found elsewhere than the install: ${found}")
+endif()
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run(${WORK_DIR}/build/consumer)
+message(STATUS "consumer: ${run_output}")
+# The analytic cylinder: radius 0.05 about (0, 0.6, 0.8), all 60 points on it.
+if(NOT run_output MATCHES "^spacecurve 0\\.1\\.[0-9]+: radius 0\\.0500, axis off by 0\\.0[0-9][0-9] deg, 60 of 60 inliers")
+  message(FATAL_ERROR "consumer_test: unexpected output: ${run_output}")
+endif()
+
+# The installed command line runs on its own.
+run(${prefix}/bin/spacecurve --version)
+if(NOT run_output MATCHES "0\\.1\\.[0-9]+")
+  message(FATAL_ERROR "consumer_test: 'spacecurve --version' printed: ${run_output}")
+endif()
+message(STATUS "consumer_test: passed")
