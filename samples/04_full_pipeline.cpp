@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "spacecurve/common/error.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/point_reader.h"
 #include "spacecurve/io/pose_csv.h"

@@ -109,7 +109,9 @@ nlohmann::ordered_json effectiveConfig(const CLI::App& cmd, const YamlConfig& co
   for (const CLI::Option* opt : cmd.get_options()) {
     if (opt == cmd.get_help_ptr()) continue;
     const std::string name = opt->get_lnames().empty() ? opt->get_name() : opt->get_lnames().front();
-    if (opt->count() > 0) {
+    if (opt->get_expected_min() == 0) {  // a flag
+      options[name] = opt->count() > 0 && opt->as<bool>();
+    } else if (opt->count() > 0) {
       const auto& results = opt->results();
       if (results.size() == 1) options[name] = results.front();
       else options[name] = results;

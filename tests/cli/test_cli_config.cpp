@@ -36,14 +36,17 @@ TEST_F(Config, FileEqualsTheCommandLine) {
   // The report echoes the options in force: the same, whichever way they were given.
   EXPECT_EQ(a["config"]["file"], "plan.yaml");
   EXPECT_TRUE(b["config"]["file"].is_null());
+  for (auto* r : {&a, &b})
+    for (const char* file : {"output", "report"}) (*r)["config"]["options"].erase(file);  // a.csv vs b.csv
   EXPECT_EQ(a["config"]["options"], b["config"]["options"]);
+  EXPECT_EQ(a["config"]["options"]["largest-curve"], false);  // a flag
   EXPECT_EQ(a["config"]["options"]["subdivisions"], "20");
   EXPECT_EQ(a["config"]["options"]["axis-prior"], "0,0,1");
   EXPECT_EQ(a["config"]["options"]["method"], "robust");  // a default
   EXPECT_EQ(a["duplicates"]["radius"], 1.5);
   a.erase("config");
   b.erase("config");
-  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, b);  // the rest of the report, every number
 }
 
 TEST_F(Config, CommandLineOverridesTheFile) {

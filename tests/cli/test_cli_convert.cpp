@@ -29,7 +29,10 @@ std::vector<Row> makeRows(std::size_t count) {
   for (auto& r : rows) {
     for (auto& c : r.p) c = coord(rng);
     double norm = 0;
-    for (auto& c : r.n) norm += (c = unit(rng)) * c;
+    for (auto& c : r.n) {
+      c = unit(rng);
+      norm += c * c;
+    }
     for (auto& c : r.n) c /= std::sqrt(norm);
     r.intensity = static_cast<float>(level(rng));
     for (auto& c : r.rgb) c = colour(rng);
@@ -68,12 +71,12 @@ std::vector<std::vector<double>> readNumbers(const std::string& text, bool heade
   return rows;
 }
 
-double f32(double v) { return static_cast<double>(static_cast<float>(v)); }
+float f32(double v) { return static_cast<float>(v); }
 
 class Convert : public TempDirTest {};
 
 // csv -> pcd -> ply -> xyz -> csv: PCD and PLY hold float32, so every coordinate comes back as the float
-// nearest the original (|error| <= 2^-24 |x|), exactly; xyz keeps x y z only.
+// nearest the original (|error| <= 2^-24 |x|): read as a float, it is that float exactly; xyz keeps x y z.
 TEST_F(Convert, RoundTripKeepsThePointsToFloatPrecision) {
   const std::vector<Row> rows = makeRows(500);
   writeFile(dir_ / "in.csv", toCsv(rows));
@@ -93,19 +96,20 @@ TEST_F(Convert, RoundTripKeepsThePointsToFloatPrecision) {
       ASSERT_EQ(back[i].size(), 3u);  // xyz held positions only
       ASSERT_EQ(xyz[i].size(), 3u);
       for (int k = 0; k < 3; ++k) {
-        EXPECT_EQ(back[i][k], f32(rows[i].p[k])) << i;
-        EXPECT_LE(std::abs(back[i][k] - rows[i].p[k]), std::abs(rows[i].p[k]) * 6e-8);
+        EXPECT_EQ(f32(back[i][k]), f32(rows[i].p[k])) << i;
+        // Half a float ulp to the float, and the shortest decimal of it within another half: 2^-23 relative.
+        EXPECT_LE(std::abs(back[i][k] - rows[i].p[k]), std::abs(rows[i].p[k]) * std::ldexp(1.0, -23));
       }
     }
     // The attributes survive pcd and ply: read c.ply back to csv.
     ASSERT_EQ(runCli(dir_, "convert c.ply attrs.csv").exit_code, 0);
     const auto attrs = readNumbers(readFile(dir_ / "attrs.csv"), true);
-    EXPECT_EQ(readFile(dir_ / "attrs.csv").substr(0, 32), "x,y,z,nx,ny,nz,intensity,r,g,b\n");
+    EXPECT_EQ(readFile(dir_ / "attrs.csv").rfind("x,y,z,nx,ny,nz,intensity,r,g,b\n", 0), 0u);
     ASSERT_EQ(attrs.size(), rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
       ASSERT_EQ(attrs[i].size(), 10u);
-      for (int k = 0; k < 3; ++k) EXPECT_EQ(attrs[i][3 + k], f32(rows[i].n[k]));
-      EXPECT_EQ(attrs[i][6], rows[i].intensity);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(f32(attrs[i][3 + k]), f32(rows[i].n[k]));
+      EXPECT_EQ(f32(attrs[i][6]), rows[i].intensity);
       for (int k = 0; k < 3; ++k) EXPECT_EQ(attrs[i][7 + k], rows[i].rgb[k]);
     }
   }

@@ -5,6 +5,7 @@
 #include <pcl/pcl_base.h>
 #include <pcl/point_types.h>
 
+#include "spacecurve/common/error.h"
 #include "spacecurve/fitting/spline_fitting.h"
 
 namespace spacecurve::fitting {
