@@ -26,6 +26,25 @@ foreach(installed lib/cmake/spacecurve/spacecurveConfig.cmake lib/cmake/spacecur
   endif()
 endforeach()
 
+# The version rule (SameMinorVersion while at 0.x): a request for 0.1 is met by 0.1.y only.
+function(check_version requested expected)
+  set(PACKAGE_FIND_VERSION ${requested})
+  string(REPLACE "." ";" parts "${requested}.0.0")
+  list(GET parts 0 PACKAGE_FIND_VERSION_MAJOR)
+  list(GET parts 1 PACKAGE_FIND_VERSION_MINOR)
+  list(GET parts 2 PACKAGE_FIND_VERSION_PATCH)
+  set(PACKAGE_FIND_VERSION_COUNT 2)
+  include(${prefix}/lib/cmake/spacecurve/spacecurveConfigVersion.cmake)
+  if(NOT "${PACKAGE_VERSION_COMPATIBLE}" STREQUAL "${expected}")
+    message(FATAL_ERROR "consumer_test: version ${PACKAGE_VERSION} for a request of ${requested}: "
+                        "compatible ${PACKAGE_VERSION_COMPATIBLE}, expected ${expected}")
+  endif()
+endfunction()
+check_version(0.1 TRUE)
+check_version(0.2 FALSE)
+check_version(0.0 FALSE)
+check_version(1.0 FALSE)
+
 set(launcher "")
 if(LAUNCHER)
   set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})

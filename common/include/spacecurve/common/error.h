@@ -21,6 +21,14 @@ enum class ExitCode : int {
 };
 
 /// \brief Base of every spacecurve exception; `what()` is one complete line for the user.
+/// \code
+///   try {
+///     auto result = spacecurve::planner::plan(spacecurve::io::readPoints(path));
+///   } catch (const spacecurve::Error& e) {
+///     std::cerr << "spacecurve: error: " << e.what() << "\n";
+///     return static_cast<int>(e.exitCode());  // 3 input, 4 data, 5 output, ...
+///   }
+/// \endcode
 class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -28,6 +36,10 @@ class Error : public std::runtime_error {
 };
 
 /// \brief A file that cannot be read, or text that is not what was expected.
+/// \code
+///   throw spacecurve::InputError("in.csv", 4, 7, "'x5' is not a number; expected a decimal y");
+///   // what(): "in.csv:4:7: 'x5' is not a number; expected a decimal y"
+/// \endcode
 /// \details The message reads `file:line:column: what was found; what was expected` (line and column are
 /// 1-based; 0 means "the whole file").
 class InputError : public Error {
@@ -53,6 +65,9 @@ class InputError : public Error {
 };
 
 /// \brief The points were read but a stage cannot work on them (too few targets, degenerate geometry).
+/// \code
+///   if (targets.size() < 4) throw spacecurve::DataError("fewer than 4 distinct targets; expected 4 or more");
+/// \endcode
 class DataError : public Error {
  public:
   using Error::Error;
@@ -60,6 +75,9 @@ class DataError : public Error {
 };
 
 /// \brief The points cannot define the model at all: collinear points, points on a plane off any circle.
+/// \code
+///   try { spacecurve::fitting::fitCylinder(collinear); } catch (const spacecurve::DegenerateError&) { /* exit 7 */ }
+/// \endcode
 class DegenerateError : public Error {
  public:
   using Error::Error;
@@ -67,6 +85,10 @@ class DegenerateError : public Error {
 };
 
 /// \brief Hypotheses were tried but none within the limits explains enough points.
+/// \code
+///   try { spacecurve::fitting::fitCylinder(points, nullptr, config); }
+///   catch (const spacecurve::NoModelError& e) { std::cerr << e.bestInliers() << " inliers at best\n"; }
+/// \endcode
 class NoModelError : public Error {
  public:
   NoModelError(const std::string& message, std::size_t best_inliers)
@@ -80,6 +102,11 @@ class NoModelError : public Error {
 };
 
 /// \brief A configuration value out of its range, or options that contradict each other.
+/// \code
+///   spacecurve::planner::PlannerConfig config;
+///   config.sampling.subdivisions = 0;
+///   config.validate();  // throws ConfigError: exit 2
+/// \endcode
 class ConfigError : public Error {
  public:
   using Error::Error;
@@ -87,6 +114,9 @@ class ConfigError : public Error {
 };
 
 /// \brief An output file that cannot be created, written or renamed into place.
+/// \code
+///   spacecurve::io::checkOutputPath("missing/poses.csv", {"in.csv"});  // throws OutputError: exit 5
+/// \endcode
 class OutputError : public Error {
  public:
   using Error::Error;

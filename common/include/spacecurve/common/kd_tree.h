@@ -12,6 +12,12 @@
 namespace spacecurve {
 
 /// \brief Nearest-neighbour queries over a fixed set of points. The points must outlive the tree.
+/// \code
+///   spacecurve::Points3 points = {{0, 0, 0}, {1, 0, 0}, {0, 2, 0}};
+///   spacecurve::KdTree3 tree(points);
+///   auto two = tree.nearest({0.9, 0, 0}, 2);   // two[0].index == 1, two[0].distance == 0.1
+///   auto near = tree.within({0, 0, 0}, 1.5);   // indices 0 and 1, nearest first
+/// \endcode
 class KdTree3 {
  public:
   /// One neighbour: its index in the indexed points and its (not squared) distance.

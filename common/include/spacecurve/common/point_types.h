@@ -9,12 +9,12 @@
 ///   #include "spacecurve/common/point_types.h"
 ///   #define INSTANTIATE(T) template class MyClass<T>;
 ///   SPACECURVE_FOR_EACH_POINT_TYPE(INSTANTIATE)
-///   using PointTypes = ::testing::Types<SPACECURVE_POINT_TYPES>;
+///   using PointTypes = ::testing::Types<SPACECURVE_POINT_TYPES>;  // gtest typed tests
 /// \endcode
 
 #include <pcl/point_types.h>
 
-/// The point types, comma-separated (for `::testing::Types<...>` or a type list).
+/// The point types, comma-separated: a type list, e.g. for gtest typed tests.
 #define SPACECURVE_POINT_TYPES pcl::PointXYZ, pcl::PointXYZI, pcl::PointXYZRGB, pcl::PointNormal
 
 /// Expands `MACRO(T)` once for every point type of SPACECURVE_POINT_TYPES.

@@ -9,6 +9,11 @@
 namespace spacecurve {
 
 /// \brief SplitMix64 (Steele, Lea, Flood 2014): fast, 64-bit state, good enough for sampling.
+/// \code
+///   spacecurve::SplitMix64 rng(seed);          // the same seed, the same stream everywhere
+///   std::size_t i = rng.below(points.size());  // a random index
+///   double u = rng.uniform();                  // in [0, 1)
+/// \endcode
 class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : state_(seed) {}

@@ -19,6 +19,12 @@ inline double median(std::vector<double> values) {
 }
 
 /// \brief Union-find with path halving; the root of a set is its smallest member.
+/// \code
+///   spacecurve::DisjointSets sets(5);
+///   sets.join(3, 1);
+///   sets.join(1, 4);
+///   // sets.find(4) == 1, sets.find(0) == 0
+/// \endcode
 class DisjointSets {
  public:
   explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }

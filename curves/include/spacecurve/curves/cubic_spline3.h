@@ -19,6 +19,7 @@ namespace spacecurve::curves {
 /// \endcode
 class CubicSpline3 {
  public:
+  /// One cubic piece: `p(h) = a + b h + c h^2 + d h^3`, `h = t - knot(i)`.
   struct Segment {
     Eigen::Vector3d a, b, c, d;
   };

@@ -11,6 +11,11 @@
 namespace spacecurve::fitting {
 
 /// \brief A cylinder `{x : |(x - axis.point) x axis.direction| = radius}` and its fit statistics.
+/// \code
+///   const spacecurve::fitting::CylinderModel model = spacecurve::fitting::fitCylinder(points).model;
+///   double off = model.signedDistance(p);              // > 0 outside the surface
+///   double tilt = spacecurve::fitting::tiltFromZDegrees(model.axis);
+/// \endcode
 struct CylinderModel {
   Axis axis;                 ///< unit direction; `point` is the axis point nearest the inliers' centroid
   double radius = 0.0;

@@ -28,6 +28,13 @@ struct Plane {
   std::size_t inliers = 0;
 };
 
+/// \brief What removeDominantPlanes removed and kept.
+/// \code
+///   spacecurve::fitting::PlaneRemovalConfig config;
+///   config.max_planes = 2;  // e.g. a table and a wall
+///   const auto removed = spacecurve::fitting::removeDominantPlanes(scene, config);
+///   for (std::size_t i : removed.kept) rest.push_back(scene[i]);
+/// \endcode
 struct PlaneRemovalResult {
   std::vector<std::size_t> kept;  ///< indices of the points off every removed plane, ascending
   std::vector<Plane> planes;      ///< in the order removed

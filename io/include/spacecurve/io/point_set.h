@@ -14,6 +14,10 @@
 namespace spacecurve::io {
 
 /// \brief Points read from one file, in file order.
+/// \code
+///   spacecurve::io::PointSet set = spacecurve::io::readPoints("samples/seed_table1.tsv");
+///   for (std::size_t i = 0; i < set.points.size(); ++i) use(set.points[i], set.group[i]);
+/// \endcode
 struct PointSet {
   Points3 points;
   /// Group of each point: a text file whose header repeats `x y z` (the paper's Table 1 prints two

@@ -38,6 +38,13 @@ OrderMethod parseOrderMethod(const std::string& name);  ///< `general` or `angle
 const char* toString(OrderMethod m);
 
 /// \brief Every option of a plan, with the paper's values as defaults.
+/// \code
+///   spacecurve::planner::PlannerConfig config;        // robust method, 10 subdivisions
+///   config.sampling.step = 2.0;                       // no two poses farther apart than 2 mm
+///   config.smoothing = 0.05;                          // noisy targets
+///   config.validate();                                // ConfigError for a value out of range
+///   auto result = spacecurve::planner::plan(input, config);
+/// \endcode
 struct PlannerConfig {
   Method method = Method::kRobust;
   fitting::CylinderFitConfig cylinder;     ///< kRobust: the axis recovery; its inliers are the targets

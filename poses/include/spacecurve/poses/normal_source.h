@@ -11,6 +11,12 @@
 namespace spacecurve::poses {
 
 /// \brief The unit surface normal `b` at a curve point, pointing out of the material.
+/// \details The pose estimation takes any source; the planner chooses one by PlannerConfig::normal.
+/// \code
+///   std::unique_ptr<spacecurve::poses::NormalSource> source =
+///       std::make_unique<spacecurve::poses::CylinderNormal>(model.axis);
+///   spacecurve::Points3 b = source->normalsAt(curve_points);
+/// \endcode
 class NormalSource {
  public:
   virtual ~NormalSource() = default;
@@ -30,6 +36,9 @@ class NormalSource {
 
 /// \brief eq. (3): project `p` onto the XOY plane; the vector from the origin to the projection,
 /// normalised, is `b`. The paper's cylinder stands on the z axis through the origin.
+/// \code
+///   Eigen::Vector3d b = spacecurve::poses::ZAxisNormal().normalAt({30, 40, 7});  // (0.6, 0.8, 0)
+/// \endcode
 class ZAxisNormal final : public NormalSource {
  public:
   Eigen::Vector3d normalAt(const Eigen::Vector3d& p) const override;
@@ -38,6 +47,10 @@ class ZAxisNormal final : public NormalSource {
 
 /// \brief The radial direction from an arbitrary axis (a recovered cylinder's): the component of
 /// `p - axis.point` perpendicular to `axis.direction`, normalised. With Axis::z() it equals ZAxisNormal.
+/// \code
+///   spacecurve::poses::CylinderNormal normals(cylinder.axis);   // from fitting::fitCylinder
+///   Eigen::Vector3d b = normals.normalAt(p);                     // away from the axis
+/// \endcode
 class CylinderNormal final : public NormalSource {
  public:
   explicit CylinderNormal(const Axis& axis);

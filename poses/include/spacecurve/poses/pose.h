@@ -10,6 +10,13 @@ namespace spacecurve::poses {
 
 /// \brief One pose in travel order. `world_T_tool`'s rotation columns are `k` (unit tangent, direction
 /// of travel), `m = b x k`, `b` (unit normal out of the material); its translation is the point `p`.
+/// \code
+///   for (const spacecurve::poses::Pose& pose : result.poses) {
+///     const Eigen::Isometry3d& world_T_tool = pose.world_T_tool;
+///     Eigen::Vector3d approach = -pose.b();          // a tool approaches along -b
+///     Eigen::Quaterniond q = pose.quaternion();      // of [k m b], scalar first in the CSV
+///   }
+/// \endcode
 struct Pose {
   Eigen::Isometry3d world_T_tool = Eigen::Isometry3d::Identity();
   std::size_t segment = 0;  ///< target interval the pose lies in
