@@ -44,6 +44,14 @@ add_library(spacecurve
   io/src/pcl_point_reader.cpp
   io/src/pcl_header_check.cpp
   io/src/pose_csv.cpp
+  io/src/pose_writer.cpp
+  io/src/pose_csv_writer.cpp
+  io/src/pose_json_writer.cpp
+  io/src/pose_pcd_writer.cpp
+  io/src/pose_ply_writer.cpp
+  io/src/pose_krl_writer.cpp
+  io/src/pose_rapid_writer.cpp
+  io/src/pose_urscript_writer.cpp
   filters/src/merge_duplicates.cpp
   filters/src/radial_outlier_rule.cpp
   filters/src/filters_instantiate.cpp
@@ -63,6 +71,13 @@ add_library(spacecurve
   poses/src/frame.cpp
   poses/src/pose_estimation.cpp
   poses/src/surface_normal.cpp
+  poses/src/units.cpp
+  poses/src/tool_frame.cpp
+  poses/src/euler_zyx.cpp
+  poses/src/rotation_vector.cpp
+  poses/src/tool_path.cpp
+  poses/src/approach_retract.cpp
+  poses/src/timing.cpp
   planner/src/planner.cpp
   planner/src/plan_report_json.cpp
 )
@@ -74,7 +89,7 @@ endforeach()
 target_include_directories(spacecurve SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_compile_definitions(spacecurve PUBLIC ${PCL_DEFINITIONS})
-target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL)
+target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt)
 spacecurve_warnings(spacecurve)
 
 add_subdirectory(tools)

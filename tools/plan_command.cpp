@@ -11,6 +11,7 @@
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/point_reader.h"
 #include "spacecurve/io/pose_csv.h"
+#include "spacecurve/io/pose_writer.h"
 
 namespace spacecurve::tools {
 
@@ -64,6 +65,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
                   "A pose farther than this from the scan is an error; 0 = 2% of the scan's diagonal")
       ->check(CLI::NonNegativeNumber);
   addCylinderOptions(cmd, o.cylinder);
+  addExportOptions(cmd, o.exports);
   return cmd;
 }
 
@@ -80,6 +82,7 @@ void runPlan(PlanOptions& o) {
   // The scan is read below; until then a placeholder stands for it, so that validation sees the choice.
   if (!o.surface_cloud.empty()) o.config.surface = std::make_shared<const Points3>();
   o.config.validate();
+  finishExportOptions(o.exports, o.output);
   // Check every output before any work, so that a bad path costs nothing and leaves nothing.
   if (!o.output.empty()) io::checkOutputPath(o.output, {o.input, o.surface_cloud});
   if (!o.report.empty()) io::checkOutputPath(o.report, {o.input, o.surface_cloud});
@@ -98,11 +101,12 @@ void runPlan(PlanOptions& o) {
   }
   o.config.validate();
   const planner::PlanResult result = planner::plan(input, o.config);
+  const ExportPath exported = buildExportPath(result.poses, o.exports);
 
   std::optional<io::AtomicFile> csv, report;
   if (!o.output.empty()) {
     csv.emplace(o.output);
-    io::writePoseCsv(csv->stream(), result.poses);
+    io::writePoses(csv->stream(), exported.path, o.exports.config);
   }
   if (!o.report.empty()) {
     report.emplace(o.report);
@@ -112,7 +116,7 @@ void runPlan(PlanOptions& o) {
   if (report) report->finish();
   if (csv) csv->commit();
   if (report) report->commit();
-  if (!csv) io::writePoseCsv(std::cout, result.poses);
+  if (!csv) io::writePoses(std::cout, exported.path, o.exports.config);
 
   const planner::PlanReport& r = result.report;
   std::cerr << fmt::format(
@@ -121,6 +125,7 @@ void runPlan(PlanOptions& o) {
       r.points_read, r.outliers.size(), r.duplicates_merged, r.merge_radius, r.targets, r.closed ? "closed" : "open",
       r.poses, o.output.empty() ? "stdout" : o.output, o.report.empty() ? "" : "; report -> " + o.report,
       r.max_tangent_correction_deg);
+  if (const std::string line = exportSummary(o.exports, exported, o.output); !line.empty()) std::cerr << line << "\n";
 }
 
 }  // namespace spacecurve::tools

@@ -1,0 +1,38 @@
+#pragma once
+/// \file tool_path.h
+/// \brief What the writers export: the planned poses plus approach and retract moves and, optionally, times.
+
+#include <vector>
+
+#include "spacecurve/poses/pose.h"
+
+namespace spacecurve::poses {
+
+/// Where a pose of a tool path comes from.
+enum class MoveKind { kApproach, kPath, kRetract };
+const char* toString(MoveKind kind);  ///< `approach`, `path`, `retract`
+
+/// \brief Poses in travel order (approach first, retract last), each with its kind and, when timed, its time.
+/// \details `Pose::s` runs along the whole motion: 0 at the first planned pose, -D at an approach pose D
+/// before it, `s_last + D` at a retract pose, so that s never decreases.
+struct ToolPath {
+  std::vector<Pose> poses;
+  std::vector<MoveKind> kinds;  ///< one per pose
+  std::vector<double> t;        ///< seconds from the first pose, one per pose; empty when not timed
+
+  /// The planned poses alone, all of kind kPath, not timed.
+  static ToolPath fromPoses(std::vector<Pose> planned) {
+    ToolPath path;
+    path.kinds.assign(planned.size(), MoveKind::kPath);
+    path.poses = std::move(planned);
+    return path;
+  }
+  bool timed() const { return !t.empty(); }
+  bool hasExtraMoves() const {
+    for (const MoveKind k : kinds)
+      if (k != MoveKind::kPath) return true;
+    return false;
+  }
+};
+
+}  // namespace spacecurve::poses

@@ -1,0 +1,78 @@
+#include "export_options.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "spacecurve/common/error.h"
+
+namespace spacecurve::tools {
+
+void addExportOptions(CLI::App* cmd, ExportOptions& o) {
+  o.format_option = cmd->add_option("--format", o.format,
+                                    "Output format: csv json pcd ply krl rapid urscript (default: from -o's extension "
+                                    ".csv .json .pcd .ply .src .mod .script)");
+  cmd->add_option("--units", o.units, "Unit of the input's coordinates: mm or m")->capture_default_str();
+  cmd->add_option("--tool-z", o.tool_z, "Robot programs: tool z along b (outward) or against it (inward)")
+      ->capture_default_str();
+  cmd->add_option("--tcp-offset", o.tcp_offset, "Robot programs: the TCP this far along b (input units)");
+  o.speed_option = cmd->add_option("--speed", o.speed, "Tool speed, input units per second: a time t per pose");
+  o.accel_option = cmd->add_option("--accel", o.accel, "With --speed: ramp up and down at this acceleration");
+  cmd->add_option("--approach", o.approach, "Add a pose this far along b before the first (input units)");
+  cmd->add_option("--retract", o.retract, "Add a pose this far along b after the last (input units)");
+}
+
+void finishExportOptions(ExportOptions& o, const std::string& path) {
+  io::ExportConfig& c = o.config;
+  if (path.empty() && o.format_option->count() > 0)
+    throw ConfigError("--format: needs -o FILE; expected standard output to stay the pose CSV");
+  c.format = path.empty() ? io::PoseFormat::kCsv : io::choosePoseFormat(path, o.format);
+  c.units = poses::parseLengthUnit(o.units);
+  c.tool.tool_z = poses::parseToolZ(o.tool_z);
+  c.tool.tcp_offset = o.tcp_offset;
+  if (o.accel_option->count() > 0 && o.speed_option->count() == 0)
+    throw ConfigError("--accel: needs --speed; expected both");
+  if (o.accel_option->count() > 0 && !(o.accel > 0.0))
+    throw ConfigError(fmt::format("--accel: {} is not an acceleration; expected a number > 0", o.accel));
+  if (o.speed_option->count() > 0) {
+    o.timing = poses::TimingConfig{o.speed, o.accel};
+    o.timing->validate();
+    c.speed = o.speed;
+    c.accel = o.accel;
+  }
+  o.approach_retract = {o.approach, o.retract};
+  o.approach_retract.validate();
+  if (!path.empty() && io::isRobotProgram(c.format)) c.program_name = io::programNameFromPath(path);
+  c.validate();
+}
+
+ExportPath buildExportPath(const std::vector<poses::Pose>& planned, const ExportOptions& o) {
+  ExportPath out;
+  out.path = poses::addApproachRetract(poses::ToolPath::fromPoses(planned), o.approach_retract);
+  if (o.timing) {
+    std::vector<double> s;
+    for (const poses::Pose& pose : out.path.poses) s.push_back(pose.s);
+    out.timing = poses::timeAlongArcLength(s, *o.timing);
+    out.path.t = out.timing->t;
+  }
+  return out;
+}
+
+std::string exportSummary(const ExportOptions& o, const ExportPath& e, const std::string& output) {
+  const bool extra = e.path.hasExtraMoves();
+  if (o.config.format == io::PoseFormat::kCsv && !e.timing && !extra) return "";
+  std::string line = fmt::format("spacecurve plan: {} {} poses -> {}", e.path.poses.size(), io::toString(o.config.format),
+                                 output.empty() ? "stdout" : output);
+  if (extra) line += fmt::format(" (approach {:g}, retract {:g} along b)", o.approach, o.retract);
+  if (e.timing) {
+    const char* u = poses::toString(o.config.units);
+    line += fmt::format("; {:.4g} {} in {:.4g} s at {:g} {}/s", e.timing->length, u, e.timing->duration,
+                        e.timing->peak_speed, u);
+    if (o.timing->accel > 0.0)
+      line += fmt::format(", accel {:g} {}/s^2, ramps of {:.4g} {}{}", o.timing->accel, u, e.timing->ramp_length, u,
+                          e.timing->triangular ? " (triangular: the speed is never reached)" : "");
+  }
+  return line;
+}
+
+}  // namespace spacecurve::tools

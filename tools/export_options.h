@@ -1,0 +1,48 @@
+#pragma once
+// Command-line options of the pose exports: --format, --units, --tool-z, --tcp-offset, --speed, --accel,
+// --approach, --retract. All are checked before any work, so a bad value costs nothing and writes nothing.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "spacecurve/io/pose_writer.h"
+#include "spacecurve/poses/approach_retract.h"
+#include "spacecurve/poses/timing.h"
+
+namespace spacecurve::tools {
+
+struct ExportOptions {
+  std::string format;  ///< empty: from the output's extension
+  std::string units = "mm";
+  std::string tool_z = "outward";
+  double tcp_offset = 0.0, speed = 0.0, accel = 0.0, approach = 0.0, retract = 0.0;
+  CLI::Option* speed_option = nullptr;
+  CLI::Option* accel_option = nullptr;
+  CLI::Option* format_option = nullptr;
+  // Filled by finishExportOptions:
+  io::ExportConfig config;
+  poses::ApproachRetractConfig approach_retract;
+  std::optional<poses::TimingConfig> timing;
+};
+
+/// Registers the options on `cmd`; `options` must outlive it.
+void addExportOptions(CLI::App* cmd, ExportOptions& options);
+
+/// Parses and validates them for the output `path` (empty: standard output, always the pose CSV).
+/// \throws ConfigError naming the option.
+void finishExportOptions(ExportOptions& options, const std::string& path);
+
+/// \brief The planned poses with approach and retract added and, with --speed, timed.
+struct ExportPath {
+  poses::ToolPath path;
+  std::optional<poses::TimingResult> timing;
+};
+ExportPath buildExportPath(const std::vector<poses::Pose>& planned, const ExportOptions& options);
+
+/// One line for stderr when an export option was used (format, poses, approach/retract, duration); else "".
+std::string exportSummary(const ExportOptions& options, const ExportPath& path, const std::string& output);
+
+}  // namespace spacecurve::tools
