@@ -41,7 +41,12 @@ spacecurve_test(test_poses
   poses/test_normal_source.cpp
   poses/test_frame.cpp
   poses/test_pose_estimation.cpp
-  poses/test_surface_normal.cpp)
+  poses/test_surface_normal.cpp
+  poses/test_euler_zyx.cpp
+  poses/test_rotation_vector.cpp
+  poses/test_tool_frame.cpp
+  poses/test_timing.cpp
+  poses/test_approach_retract.cpp)
 spacecurve_test(test_planner
   planner/test_paper_method.cpp
   planner/test_seed_table1.cpp

@@ -29,6 +29,10 @@ TimingResult timeAlongArcLength(const std::vector<double>& s, const TimingConfig
   r.length = s.back() - s.front();
   const double v = config.speed, a = config.accel;
   r.peak_speed = v;
+  if (r.length == 0.0) {  // one pose, or all at the same place: no motion, no time
+    r.t.assign(s.size(), 0.0);
+    return r;
+  }
   double ramp_time = 0.0;
   if (a > 0.0) {
     r.ramp_length = v * v / (2.0 * a);
