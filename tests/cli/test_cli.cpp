@@ -107,6 +107,31 @@ const std::vector<BadInput>& badInputs() {
       {"subdivisions out of range", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --subdivisions 0", 2,
        "subdivisions"},
       {"unknown extension", "1,0,0\n", "in.dat -o out.csv", 3, "unknown extension '.dat'"},
+      {"unknown pose format", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.src --format kuka", 2,
+       "--format: unknown format 'kuka'; expected csv, json, pcd, ply, krl, rapid or urscript"},
+      {"format without -o", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv --format krl", 2, "--format: needs -o FILE"},
+      {"unknown output extension", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.txt", 2,
+       "out.txt: unknown extension '.txt' for poses"},
+      {"speed 0", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.src --speed 0", 2,
+       "--speed: 0 is not a speed; expected a number > 0"},
+      {"speed negative", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --speed -5", 2,
+       "--speed: -5 is not a speed; expected a number > 0"},
+      {"speed 0 to stdout", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv --speed 0", 2, "--speed: 0 is not a speed"},
+      {"accel 0", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.mod --speed 10 --accel 0", 2,
+       "--accel: 0 is not an acceleration; expected a number > 0"},
+      {"accel negative", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.script --speed 10 --accel -2", 2,
+       "--accel: -2 is not an acceleration"},
+      {"accel without speed", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --accel 5", 2,
+       "--accel: needs --speed"},
+      {"unknown units", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.src --units cm", 2,
+       "--units: unknown unit 'cm'; expected mm or m"},
+      {"unknown tool-z", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.src --tool-z down", 2,
+       "--tool-z: unknown direction 'down'; expected inward or outward"},
+      {"tool-z on the CSV", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --tool-z inward", 2,
+       "--tool-z: a csv file keeps the paper's frame"},
+      {"speed on a PLY", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.ply --speed 5", 2, "carries no times"},
+      {"negative approach", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.src --approach -3", 2,
+       "--approach: -3 is not a distance"},
   };
   return cases;
 }
@@ -158,6 +183,79 @@ TEST_F(Cli, PlansTheSampleAndSaysWhereTheOutputsWent) {
   const CliRun to_stdout = runCli(dir_, "plan '" + sample + "' --method paper");
   ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
   EXPECT_EQ(to_stdout.out, csv);
+}
+
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) rows.back().push_back(f);
+  }
+  return rows;
+}
+
+TEST_F(Cli, ExportsARobotProgramChosenByTheExtension) {
+  const std::string sample = std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv";
+  const CliRun run = runCli(dir_, "plan '" + sample +
+                                      "' -o path.src --speed 50 --accel 500 --approach 20 --retract 20 --tool-z inward");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(run.out.empty());
+  EXPECT_NE(run.err.find("522 krl poses -> path.src"), std::string::npos) << run.err;
+  const std::string krl = readFile(dir_ / "path.src");
+  EXPECT_EQ(krl.rfind("&ACCESS RVP\n&REL 1\nDEF path( )\n", 0), 0u) << krl.substr(0, 200);
+  EXPECT_NE(krl.find("$VEL.CP = 0.050000 ; m/s\n"), std::string::npos);
+  EXPECT_NE(krl.find("$ACC.CP = 0.500000 ; m/s^2\n"), std::string::npos);
+  std::size_t lin = 0;
+  for (std::size_t at = krl.find("\nLIN {X "); at != std::string::npos; at = krl.find("\nLIN {X ", at + 1)) ++lin;
+  EXPECT_EQ(lin, 522u);
+  EXPECT_EQ(entries(dir_), (std::set<std::string>{"path.src"}));
+  // --format wins over the extension.
+  const CliRun ur = runCli(dir_, "plan '" + sample + "' -o prog.txt --format urscript --units mm --speed 100");
+  ASSERT_EQ(ur.exit_code, 0) << ur.err;
+  const std::string script = readFile(dir_ / "prog.txt");
+  EXPECT_EQ(script.rfind("def prog():\n", 0), 0u);
+  EXPECT_NE(script.find("a=1.2, v=0.100000)"), std::string::npos);
+}
+
+TEST_F(Cli, SpeedAddsATimeColumnAndApproachRowsKeepTheContract) {
+  const std::string sample = std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv";
+  const CliRun plain = runCli(dir_, "plan '" + sample + "'");
+  const CliRun timed = runCli(dir_, "plan '" + sample + "' --speed 40 --approach 15 --retract 10");
+  ASSERT_EQ(timed.exit_code, 0) << timed.err;
+  const auto a = csvRows(plain.out), b = csvRows(timed.out);
+  ASSERT_EQ(b.size(), a.size() + 2);
+  ASSERT_EQ(b[0].size(), 22u);
+  EXPECT_EQ(b[0][20], "t");
+  EXPECT_EQ(b[0][21], "kind");
+  EXPECT_EQ(b[1][1], "-1");
+  EXPECT_EQ(b[1][3], "-15");
+  EXPECT_EQ(b[1][21], "approach");
+  EXPECT_EQ(b.back()[21], "retract");
+  for (std::size_t i = 1; i < a.size(); ++i) {  // the planned rows: the same contract columns, index + 1
+    EXPECT_EQ(std::stoul(b[i + 1][0]), std::stoul(a[i][0]) + 1);
+    EXPECT_TRUE(std::equal(a[i].begin() + 1, a[i].end(), b[i + 1].begin() + 1)) << i;
+    EXPECT_EQ(b[i + 1][21], "path");
+  }
+  for (std::size_t i = 1; i + 1 < b.size(); ++i) {  // the requested speed between every pair of rows
+    const double ds = std::stod(b[i + 1][3]) - std::stod(b[i][3]), dt = std::stod(b[i + 1][20]) - std::stod(b[i][20]);
+    EXPECT_NEAR(ds / dt, 40.0, 40.0 * 1e-9) << i;
+  }
+  // With --accel the mean speeds of neighbouring intervals change by at most the acceleration.
+  const CliRun ramped = runCli(dir_, "plan '" + sample + "' --speed 40 --accel 100");
+  ASSERT_EQ(ramped.exit_code, 0) << ramped.err;
+  const auto c = csvRows(ramped.out);
+  ASSERT_EQ(c[0].back(), "t");
+  std::vector<double> v, tm;
+  for (std::size_t i = 1; i + 1 < c.size(); ++i) {
+    const double t0 = std::stod(c[i][20]), t1 = std::stod(c[i + 1][20]);
+    v.push_back((std::stod(c[i + 1][3]) - std::stod(c[i][3])) / (t1 - t0));
+    tm.push_back(0.5 * (t0 + t1));
+    EXPECT_LE(v.back(), 40.0 * (1 + 1e-9));
+  }
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) EXPECT_LE(std::abs(v[i + 1] - v[i]) / (tm[i + 1] - tm[i]), 100.0 * (1 + 1e-6)) << i;
+  EXPECT_NEAR(v.front(), 0.5 * 100.0 * (std::stod(c[2][20])), 1e-9);  // the first interval starts from rest
 }
 
 TEST_F(Cli, FitCylinderPrintsTheDesignJson) {
