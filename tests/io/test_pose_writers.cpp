@@ -3,7 +3,9 @@
 // RAPID's w-first quaternions, PLY's frame tips): every pose comes back to 1e-6 mm and 1e-6 rad, including
 // frames at the Euler singularity and rotation vectors at pi.
 #include <cmath>
+#include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -78,12 +80,18 @@ struct ReadPose {
 void expectSame(const std::vector<ReadPose>& read, const std::vector<Eigen::Vector3d>& p,
                 const std::vector<Eigen::Matrix3d>& r, double unit_mm, double position_tolerance_mm = 1e-6) {
   ASSERT_EQ(read.size(), p.size());
+  double worst_mm = 0, worst_rad = 0;
   for (std::size_t i = 0; i < read.size(); ++i) {
     SCOPED_TRACE("pose " + std::to_string(i));
     ASSERT_TRUE(read[i].p.allFinite() && read[i].r.allFinite());
-    EXPECT_LT((read[i].p * unit_mm - p[i]).norm(), position_tolerance_mm);
-    EXPECT_LT(test::angleBetween(read[i].r, r[i]), 1e-6);
+    const double mm = (read[i].p * unit_mm - p[i]).norm(), rad = test::angleBetween(read[i].r, r[i]);
+    EXPECT_LT(mm, position_tolerance_mm);
+    EXPECT_LT(rad, 1e-6);
+    worst_mm = std::max(worst_mm, mm);
+    worst_rad = std::max(worst_rad, rad);
   }
+  std::cout << "[ round trip ] " << ::testing::UnitTest::GetInstance()->current_test_info()->name() << ": "
+            << read.size() << " poses, largest error " << worst_mm << " mm, " << worst_rad << " rad\n";
 }
 
 std::vector<Eigen::Vector3d> positions(const ToolPath& path, double offset = 0.0) {
