@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cylinder_options.h"
+#include "export_options.h"
 #include "spacecurve/planner/planner.h"
 
 namespace spacecurve::tools {
@@ -26,6 +27,7 @@ struct PlanOptions {
   planner::PlannerConfig config;
   CylinderOptions cylinder;
   std::string effective_config;  ///< JSON object echoed in the report as "config" (yaml_config.h); may be empty
+  ExportOptions exports;
 };
 
 /// Registers the subcommand; `options` must outlive the app.
