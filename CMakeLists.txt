@@ -26,6 +26,8 @@ find_package(fmt REQUIRED)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CGAL 5 REQUIRED)
+# Debian's octomap-config.cmake sets OCTOMAP_INCLUDE_DIRS and OCTOMAP_LIBRARIES (liboctomap, liboctomath).
+find_package(octomap REQUIRED)
 
 # One place sets the warnings of every target.
 function(spacecurve_warnings target)
@@ -44,6 +46,7 @@ add_library(spacecurve
   io/src/pcl_point_reader.cpp
   io/src/pcl_header_check.cpp
   io/src/pose_csv.cpp
+  io/src/octree_file.cpp
   filters/src/merge_duplicates.cpp
   filters/src/radial_outlier_rule.cpp
   filters/src/filters_instantiate.cpp
@@ -63,6 +66,8 @@ add_library(spacecurve
   poses/src/frame.cpp
   poses/src/pose_estimation.cpp
   poses/src/surface_normal.cpp
+  poses/src/occupancy_octree.cpp
+  poses/src/clearance_check.cpp
   planner/src/planner.cpp
   planner/src/plan_report_json.cpp
 )
@@ -72,9 +77,9 @@ foreach(module ${SPACECURVE_MODULES})
 endforeach()
 # PCL's headers are not ours to warn about.
 target_include_directories(spacecurve SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
+target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(spacecurve PUBLIC ${PCL_DEFINITIONS})
-target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL)
+target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL ${OCTOMAP_LIBRARIES})
 spacecurve_warnings(spacecurve)
 
 add_subdirectory(tools)

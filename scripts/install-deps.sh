@@ -5,7 +5,7 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(
   cmake make g++ ccache pkg-config
-  libpcl-dev libeigen3-dev libnanoflann-dev libcgal-dev
+  libpcl-dev libeigen3-dev libnanoflann-dev libcgal-dev liboctomap-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev
 )

@@ -19,7 +19,8 @@ spacecurve_test(test_io
   io/test_text_point_reader.cpp
   io/test_pcl_point_reader.cpp
   io/test_atomic_file.cpp
-  io/test_pose_csv.cpp)
+  io/test_pose_csv.cpp
+  io/test_octree_file.cpp)
 spacecurve_test(test_filters
   filters/test_merge_duplicates.cpp
   filters/test_duplicate_merge.cpp
@@ -39,7 +40,8 @@ spacecurve_test(test_poses
   poses/test_normal_source.cpp
   poses/test_frame.cpp
   poses/test_pose_estimation.cpp
-  poses/test_surface_normal.cpp)
+  poses/test_surface_normal.cpp
+  poses/test_clearance_check.cpp)
 spacecurve_test(test_planner
   planner/test_paper_method.cpp
   planner/test_seed_table1.cpp
@@ -47,6 +49,8 @@ spacecurve_test(test_planner
   planner/test_general_curves.cpp
   planner/test_surface_method.cpp)
 spacecurve_test(test_cli
-  cli/test_cli.cpp)
+  cli/test_cli.cpp
+  cli/test_clearance_cli.cpp)
 add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)

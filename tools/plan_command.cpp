@@ -64,6 +64,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
                   "A pose farther than this from the scan is an error; 0 = 2% of the scan's diagonal")
       ->check(CLI::NonNegativeNumber);
   addCylinderOptions(cmd, o.cylinder);
+  addClearanceOptions(cmd, o.clearance);
   return cmd;
 }
 
@@ -87,6 +88,7 @@ void runPlan(PlanOptions& o) {
       std::filesystem::weakly_canonical(std::filesystem::absolute(o.output)) ==
           std::filesystem::weakly_canonical(std::filesystem::absolute(o.report)))
     throw OutputError(o.report + ": --report is the same file as --output; expected two files");
+  checkClearanceOptions(o.clearance, {o.input, o.surface_cloud}, {o.output, o.report});
 
   io::ReadOptions read_options;
   read_options.columns = splitCommas(o.columns);
@@ -96,6 +98,7 @@ void runPlan(PlanOptions& o) {
     if (!o.config.surface_normals.viewpoint && scan.viewpoint) o.config.surface_normals.viewpoint = scan.viewpoint;
     o.config.surface = std::make_shared<const Points3>(std::move(scan.points));
   }
+  loadClearanceScene(o.clearance, o.config, o.cylinder.config.num_threads);
   o.config.validate();
   const planner::PlanResult result = planner::plan(input, o.config);
 
@@ -108,10 +111,14 @@ void runPlan(PlanOptions& o) {
     report.emplace(o.report);
     report->stream() << planner::reportToJson(result.report);
   }
+  std::optional<io::AtomicFile> octomap;
+  startOctomapOutput(o.clearance, o.config, octomap);
   if (csv) csv->finish();  // both written and synced before either appears
   if (report) report->finish();
+  if (octomap) octomap->finish();
   if (csv) csv->commit();
   if (report) report->commit();
+  if (octomap) octomap->commit();
   if (!csv) io::writePoseCsv(std::cout, result.poses);
 
   const planner::PlanReport& r = result.report;
@@ -121,6 +128,7 @@ void runPlan(PlanOptions& o) {
       r.points_read, r.outliers.size(), r.duplicates_merged, r.merge_radius, r.targets, r.closed ? "closed" : "open",
       r.poses, o.output.empty() ? "stdout" : o.output, o.report.empty() ? "" : "; report -> " + o.report,
       r.max_tangent_correction_deg);
+  std::cerr << clearanceSummary(r);
 }
 
 }  // namespace spacecurve::tools

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "clearance_options.h"
 #include "cylinder_options.h"
 #include "spacecurve/planner/planner.h"
 
@@ -25,6 +26,7 @@ struct PlanOptions {
   std::string viewpoint;
   planner::PlannerConfig config;
   CylinderOptions cylinder;
+  ClearanceOptions clearance;
 };
 
 /// Registers the subcommand; `options` must outlive the app.

@@ -9,6 +9,40 @@
 namespace spacecurve::planner {
 namespace {
 nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return vectorJson(v); }
+
+nlohmann::ordered_json finiteOrNull(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+}
+
+// The clearance stage: colliding pose indices (0-based rows of the pose CSV) with their clearance, and the
+// same poses as index ranges [first, last] for reading.
+nlohmann::ordered_json clearanceJson(const PlanReport& r) {
+  const poses::ClearanceResult& c = *r.clearance;
+  nlohmann::ordered_json j;
+  j["scene"] = r.scene;
+  if (r.scene_points > 0) j["scene_points"] = r.scene_points;
+  j["resolution"] = c.resolution;
+  j["occupied_cells"] = c.occupied_cells;
+  j["tool_radius"] = c.tool_radius;
+  j["tool_length"] = c.tool_length;
+  j["contact_radius"] = c.contact_radius;
+  j["definition"] = "tool: cylinder of tool_radius along b from p to p + tool_length b; colliding: an occupied cell "
+                    "centre inside it and farther than contact_radius from p; clearance: distance from that axis "
+                    "segment to the nearest such cell centre, null when more than tool_radius";
+  j["checked_poses"] = c.poses;
+  j["colliding"] = c.colliding.size();
+  j["min_clearance"] = finiteOrNull(c.min_clearance);
+  nlohmann::ordered_json ranges = nlohmann::ordered_json::array(), list = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < c.colliding.size(); ++k) {
+    const std::size_t i = c.colliding[k].index;
+    if (k == 0 || c.colliding[k - 1].index + 1 != i) ranges.push_back({i, i});
+    ranges.back()[1] = i;
+    list.push_back({{"index", i}, {"clearance", finiteOrNull(c.colliding[k].clearance)}});
+  }
+  j["colliding_ranges"] = ranges;
+  j["colliding_poses"] = list;
+  return j;
+}
 }  // namespace
 
 nlohmann::ordered_json vectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -102,6 +136,7 @@ std::string reportToJson(const PlanReport& r) {
     j["normal_vs_eq3_max_deg"] = r.max_normal_difference_deg;
     j["normal_vs_eq3_median_deg"] = r.median_normal_difference_deg;
   }
+  if (r.clearance) j["clearance"] = clearanceJson(r);
   return j.dump(2) + "\n";
 }
 

@@ -53,6 +53,7 @@ void PlannerConfig::validate() const {
   if (!(max_closing_gap > 0.0)) throw ConfigError("max closing gap must be > 0");
   if (min_targets < 4) throw ConfigError("min targets must be >= 4");
   cylinder.validate();
+  if (scene) clearance.validate();
 }
 
 namespace {
@@ -268,6 +269,11 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     }
   }
   result.poses = std::move(estimated.poses);
+  if (config.scene) {  // the optional clearance stage, on the poses as written
+    report.clearance = poses::checkClearance(result.poses, *config.scene, config.clearance);
+    report.scene = config.scene->source();
+    report.scene_points = config.scene->sourcePoints();
+  }
   return result;
 }
 

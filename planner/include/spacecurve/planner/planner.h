@@ -16,6 +16,7 @@
 #include "spacecurve/fitting/cylinder_fit.h"
 #include "spacecurve/fitting/spline_fitting.h"
 #include "spacecurve/io/point_set.h"
+#include "spacecurve/poses/clearance_check.h"
 #include "spacecurve/poses/pose.h"
 #include "spacecurve/poses/pose_estimation.h"
 #include "spacecurve/poses/surface_normal.h"
@@ -58,6 +59,9 @@ struct PlannerConfig {
   poses::SurfaceNormalConfig surface_normals;  ///< including the viewpoint (out of the material)
   bool project_to_surface = false;          ///< kSurface: move each pose onto the fitted surface
   std::size_t min_targets = 4;             ///< fewer distinct targets after cleaning is an error
+  /// Optional last stage: the tool's clearance at every pose against this occupancy octree of the scene.
+  std::shared_ptr<const poses::OccupancyOctree> scene;
+  poses::ClearanceConfig clearance;
 
   NormalKind normalKind() const {
     if (normal) return *normal;
@@ -120,6 +124,9 @@ struct PlanReport {
   bool surface_ignored = false;           ///< a scan was given but another normal source was chosen
   double max_projection = 0.0;            ///< kSurface with project_to_surface: the largest move
   double max_tangent_correction_deg = 0.0;
+  std::optional<poses::ClearanceResult> clearance;  ///< with a scene: colliding poses and their clearance
+  std::string scene;                               ///< the scene's source
+  std::size_t scene_points = 0;                     ///< points the scene's octree was built from (0: a file)
 };
 
 /// \brief The poses, the ordered targets they pass through, and the report.
