@@ -9,6 +9,8 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/parallel.h"
 
+#include <nanoflann.hpp>
+
 namespace spacecurve::poses {
 
 double ClearanceConfig::contactRadius(double resolution) const {
@@ -43,13 +45,60 @@ CellTest testCell(const Eigen::Vector3d& c, const Eigen::Vector3d& p, const Eige
   return {false, t >= 0.0 && t <= tool_length && radial <= tool_radius, distance};
 }
 
+namespace {
+
+struct CellAdaptor {
+  const Points3* points;
+  std::size_t kdtree_get_point_count() const { return points->size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][static_cast<int>(dim)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using CellTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CellAdaptor>, CellAdaptor, 3,
+                                                     std::size_t>;
+
+/// A nanoflann result set that hands every cell within the ball to `visit` at once: no list, no sort.
+template <class Visit>
+struct VisitWithin {
+  double squared_radius;
+  Visit& visit;
+  void init() {}
+  void clear() {}
+  std::size_t size() const { return 0; }
+  bool full() const { return true; }
+  bool addPoint(double squared_distance, std::size_t index) {
+    if (squared_distance <= squared_radius) visit(index);
+    return true;
+  }
+  double worstDist() const { return squared_radius; }
+};
+
+}  // namespace
+
+struct ClearanceCheck::Index {
+  explicit Index(const Points3& points) : adaptor{&points}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    if (!points.empty()) tree.buildIndex();
+  }
+  template <class Visit>
+  void forEachWithin(const Eigen::Vector3d& centre, double radius, Visit&& visit) const {
+    if (adaptor.points->empty()) return;
+    VisitWithin<Visit> set{radius * radius, visit};
+    tree.findNeighbors(set, centre.data(), nanoflann::SearchParams());
+  }
+  CellAdaptor adaptor;
+  CellTree tree;
+};
+
 ClearanceCheck::ClearanceCheck(const OccupancyOctree& scene, const ClearanceConfig& config)
     : ClearanceCheck(scene.occupiedCellCentres(), scene.resolution(), config) {}
 
 ClearanceCheck::ClearanceCheck(Points3 cell_centres, double resolution, const ClearanceConfig& config)
     : config_(config), resolution_(resolution), centres_(std::move(cell_centres)) {
   config_.validate();
-  tree_ = std::make_unique<KdTree3>(centres_);
+  index_ = std::make_unique<Index>(centres_);
 }
 
 ClearanceCheck::~ClearanceCheck() = default;
@@ -65,26 +114,34 @@ ClearanceResult ClearanceCheck::check(const std::vector<Pose>& poses) const {
   result.clearance.assign(poses.size(), std::numeric_limits<double>::infinity());
   std::vector<char> hit(poses.size(), 0);
   const double r = config_.tool_radius, length = config_.tool_length;
-  // Balls along the axis that together hold the whole cylinder, plus the two end caps of radius r.
-  const std::size_t balls = static_cast<std::size_t>(std::max(1.0, std::ceil(length / r)));
-  const double step = length / static_cast<double>(balls);
-  const double ball_radius = std::sqrt(r * r + 0.25 * step * step);
+  // Cells of the cylinder with t < t0 = sqrt(c^2 - r^2) are all in the contact ball (t^2 + radial^2 <= c^2),
+  // and so is the whole cap about p when c >= r. So the cover is n = ceil((L - t0) / 2r) balls of radius
+  // sqrt(r^2 + (h / 2)^2) centred along the axis over [t0, L] (h = (L - t0) / n), plus the cap about the far
+  // end, plus the cap about p when c < r. Balls that start at t0 mostly stay off the surface under the tool.
+  // Radii grow by a hair so that cells on a boundary are not lost.
+  const bool cap_at_contact = result.contact_radius < r;
+  const double t0 =
+      cap_at_contact ? 0.0 : std::min(length, std::sqrt(std::max(0.0, result.contact_radius * result.contact_radius - r * r)));
+  const std::size_t balls = static_cast<std::size_t>(std::max(1.0, std::ceil((length - t0) / (2.0 * r))));
+  const double step = (length - t0) / static_cast<double>(balls);
+  const double slack = 1.0 + 1e-9;
+  const double ball_radius = std::sqrt(r * r + 0.25 * step * step) * slack;
   parallelFor(poses.size(), config_.num_threads, [&](std::size_t i) {
     const Eigen::Vector3d p = poses[i].position();
     const Eigen::Vector3d b = poses[i].b().normalized();
     double best = std::numeric_limits<double>::infinity();
     bool inside = false;
     auto visit = [&](const Eigen::Vector3d& centre, double radius) {
-      for (const KdTree3::Neighbour& n : tree_->within(centre, radius)) {
-        const CellTest cell = testCell(centres_[n.index], p, b, r, length, result.contact_radius);
-        if (cell.contact) continue;
+      index_->forEachWithin(centre, radius, [&](std::size_t index) {
+        const CellTest cell = testCell(centres_[index], p, b, r, length, result.contact_radius);
+        if (cell.contact) return;
         inside = inside || cell.inside;
         if (cell.distance <= r) best = std::min(best, cell.distance);
-      }
+      });
     };
-    for (std::size_t j = 0; j < balls; ++j) visit(p + (static_cast<double>(j) + 0.5) * step * b, ball_radius);
-    visit(p, r);
-    visit(p + length * b, r);
+    for (std::size_t j = 0; j < balls; ++j) visit(p + (t0 + (static_cast<double>(j) + 0.5) * step) * b, ball_radius);
+    if (cap_at_contact) visit(p, r * slack);
+    visit(p + length * b, r * slack);
     result.clearance[i] = best;
     hit[i] = inside ? 1 : 0;
   });

@@ -112,38 +112,43 @@ TEST(ClearanceCheck, AgreesWithTestingEveryCell) {
   for (int i = 0; i < 300; ++i)
     poses.push_back(poseAt({coord(rng), coord(rng), coord(rng)},
                            Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized()));
-  ClearanceConfig config;
-  config.tool_radius = 3;
-  config.tool_length = 25;
-  config.contact_clearance = 2;
-  config.num_threads = 1;
-  const ClearanceResult fast = ClearanceCheck(cells, 1.0, config).check(poses);
-  config.num_threads = 2;
-  const ClearanceResult two = ClearanceCheck(cells, 1.0, config).check(poses);
-  std::size_t colliding = 0;
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    bool inside = false;
-    double best = kInf;
-    const Eigen::Vector3d p = poses[i].position(), b = poses[i].b();
-    for (const auto& c : cells) {  // the definitions, written out again
-      const Eigen::Vector3d v = c - p;
-      if (v.norm() <= 2) continue;
-      const double t = v.dot(b);
-      if (t >= 0 && t <= 25 && (v - t * b).norm() <= 3) inside = true;
-      const double d = (v - std::clamp(t, 0.0, 25.0) * b).norm();
-      if (d <= 3) best = std::min(best, d);
+  // Contact balls smaller than r (the cap about p searched), automatic (r + sqrt(3)), and larger.
+  for (const double contact : {2.0, 0.0, 4.5}) {
+    SCOPED_TRACE("contact clearance " + std::to_string(contact));
+    ClearanceConfig config;
+    config.tool_radius = 3;
+    config.tool_length = 25;
+    config.contact_clearance = contact;
+    const double c = config.contactRadius(1.0);
+    config.num_threads = 1;
+    const ClearanceResult fast = ClearanceCheck(cells, 1.0, config).check(poses);
+    config.num_threads = 2;
+    const ClearanceResult two = ClearanceCheck(cells, 1.0, config).check(poses);
+    std::size_t colliding = 0;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      bool inside = false;
+      double best = kInf;
+      const Eigen::Vector3d p = poses[i].position(), b = poses[i].b();
+      for (const auto& cell : cells) {  // the definitions, written out again
+        const Eigen::Vector3d v = cell - p;
+        if (v.norm() <= c) continue;
+        const double t = v.dot(b);
+        if (t >= 0 && t <= 25 && (v - t * b).norm() <= 3) inside = true;
+        const double d = (v - std::clamp(t, 0.0, 25.0) * b).norm();
+        if (d <= 3) best = std::min(best, d);
+      }
+      if (inside) ++colliding;
+      if (std::isinf(best)) {
+        EXPECT_TRUE(std::isinf(fast.clearance[i])) << i;
+      } else {
+        EXPECT_NEAR(fast.clearance[i], best, 1e-9) << i;
+      }
+      EXPECT_EQ(two.clearance[i], fast.clearance[i]) << i;  // bit-identical for 1 and 2 threads
     }
-    if (inside) ++colliding;
-    if (std::isinf(best)) {
-      EXPECT_TRUE(std::isinf(fast.clearance[i])) << i;
-    } else {
-      EXPECT_NEAR(fast.clearance[i], best, 1e-9) << i;
-    }
-    EXPECT_EQ(two.clearance[i], fast.clearance[i]) << i;  // bit-identical for 1 and 2 threads
+    EXPECT_EQ(fast.colliding.size(), colliding);
+    EXPECT_GT(colliding, 10u);  // the random scene must exercise collisions
+    EXPECT_EQ(two.colliding.size(), colliding);
   }
-  EXPECT_EQ(fast.colliding.size(), colliding);
-  EXPECT_GT(colliding, 10u);  // the random scene must exercise collisions
-  EXPECT_EQ(two.colliding.size(), colliding);
 }
 
 TEST(OccupancyOctree, PrunedSolidBlockExpandsToEveryCell) {

@@ -6,7 +6,6 @@
 #include <memory>
 #include <vector>
 
-#include "spacecurve/common/kd_tree.h"
 #include "spacecurve/common/types.h"
 #include "spacecurve/poses/occupancy_octree.h"
 #include "spacecurve/poses/pose.h"
@@ -60,9 +59,10 @@ struct ClearanceResult {
 };
 
 /// \brief The check with its index built once: a k-d tree of the occupied cell centres.
-/// \details A query covers the tool with `n = ceil(L / r)` balls of radius `sqrt(r^2 + (L / 2n)^2)`
-/// centred along the axis, plus balls of radius `r` at both ends, and tests the cells they return; its cost
-/// grows with the cells near the tool, not with the scene.
+/// \details A query covers the part of the tool outside the contact ball with a few balls centred along the
+/// axis (of radius about 1.4 r, one per 2r of length) plus a ball of radius r about the far end, and tests the
+/// cells they return (a k-d tree search each); its cost grows with the cells near the tool, not with the
+/// scene, and it mostly stays clear of the surface under the tool.
 class ClearanceCheck {
  public:
   ClearanceCheck(const OccupancyOctree& scene, const ClearanceConfig& config);
@@ -80,7 +80,8 @@ class ClearanceCheck {
   ClearanceConfig config_;
   double resolution_;
   Points3 centres_;
-  std::unique_ptr<KdTree3> tree_;
+  struct Index;  // nanoflann, behind the header
+  std::unique_ptr<Index> index_;
 };
 
 /// \brief `ClearanceCheck(scene, config).check(poses)`.
