@@ -30,6 +30,8 @@ find_package(yaml-cpp REQUIRED)  # spacecurve --config (tools/ only)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CGAL 5 REQUIRED)
+# Debian's octomap-config.cmake sets OCTOMAP_INCLUDE_DIRS and OCTOMAP_LIBRARIES (liboctomap, liboctomath).
+find_package(octomap REQUIRED)
 
 # One place sets the warnings of every target.
 function(spacecurve_warnings target)
@@ -57,6 +59,7 @@ add_library(spacecurve
   io/src/pose_krl_writer.cpp
   io/src/pose_rapid_writer.cpp
   io/src/pose_urscript_writer.cpp
+  io/src/octree_file.cpp
   filters/src/merge_duplicates.cpp
   filters/src/radial_outlier_rule.cpp
   filters/src/filters_instantiate.cpp
@@ -83,6 +86,8 @@ add_library(spacecurve
   poses/src/tool_path.cpp
   poses/src/approach_retract.cpp
   poses/src/timing.cpp
+  poses/src/occupancy_octree.cpp
+  poses/src/clearance_check.cpp
   planner/src/planner.cpp
   planner/src/plan_report_json.cpp
 )
@@ -93,8 +98,8 @@ endforeach()
 # PCL's headers are not ours to warn about. PCL's imported targets (pcl_common, ...) carry its include dirs
 # and definitions, so the installed package need not name them.
 target_include_directories(spacecurve SYSTEM PUBLIC "$<BUILD_INTERFACE:${PCL_INCLUDE_DIRS}>")
-target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
-target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt)
+target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt ${OCTOMAP_LIBRARIES})
 spacecurve_warnings(spacecurve)
 include(cmake/spacecurve_package.cmake)
 

@@ -20,7 +20,8 @@ spacecurve_test(test_io
   io/test_pcl_point_reader.cpp
   io/test_atomic_file.cpp
   io/test_pose_csv.cpp
-  io/test_pose_writers.cpp)
+  io/test_pose_writers.cpp
+  io/test_octree_file.cpp)
 target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)
 spacecurve_test(test_filters
   filters/test_merge_duplicates.cpp
@@ -46,7 +47,8 @@ spacecurve_test(test_poses
   poses/test_rotation_vector.cpp
   poses/test_tool_frame.cpp
   poses/test_timing.cpp
-  poses/test_approach_retract.cpp)
+  poses/test_approach_retract.cpp
+  poses/test_clearance_check.cpp)
 spacecurve_test(test_planner
   planner/test_paper_method.cpp
   planner/test_seed_table1.cpp
@@ -56,7 +58,8 @@ spacecurve_test(test_planner
 spacecurve_test(test_cli
   cli/test_cli.cpp
   cli/test_cli_convert.cpp
-  cli/test_cli_config.cpp)
+  cli/test_cli_config.cpp
+  cli/test_clearance_cli.cpp)
 add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)

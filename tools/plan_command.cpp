@@ -69,6 +69,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
       ->check(CLI::NonNegativeNumber);
   addCylinderOptions(cmd, o.cylinder);
   addExportOptions(cmd, o.exports);
+  addClearanceOptions(cmd, o.clearance);
   return cmd;
 }
 
@@ -93,6 +94,7 @@ void runPlan(PlanOptions& o) {
       std::filesystem::weakly_canonical(std::filesystem::absolute(o.output)) ==
           std::filesystem::weakly_canonical(std::filesystem::absolute(o.report)))
     throw OutputError(o.report + ": --report is the same file as --output; expected two files");
+  checkClearanceOptions(o.clearance, {o.input, o.surface_cloud}, {o.output, o.report});
 
   io::ReadOptions read_options;
   read_options.columns = splitCommas(o.columns);
@@ -102,6 +104,7 @@ void runPlan(PlanOptions& o) {
     if (!o.config.surface_normals.viewpoint && scan.viewpoint) o.config.surface_normals.viewpoint = scan.viewpoint;
     o.config.surface = std::make_shared<const Points3>(std::move(scan.points));
   }
+  loadClearanceScene(o.clearance, o.config, o.cylinder.config.num_threads);
   o.config.validate();
   const planner::PlanResult result = planner::plan(input, o.config);
   const ExportPath exported = buildExportPath(result.poses, o.exports);
@@ -121,10 +124,14 @@ void runPlan(PlanOptions& o) {
       report->stream() << j.dump(2) << "\n";
     }
   }
+  std::optional<io::AtomicFile> octomap;
+  startOctomapOutput(o.clearance, o.config, octomap);
   if (csv) csv->finish();  // both written and synced before either appears
   if (report) report->finish();
+  if (octomap) octomap->finish();
   if (csv) csv->commit();
   if (report) report->commit();
+  if (octomap) octomap->commit();
   if (!csv) io::writePoses(std::cout, exported.path, o.exports.config);
 
   const planner::PlanReport& r = result.report;
@@ -135,6 +142,7 @@ void runPlan(PlanOptions& o) {
       r.poses, o.output.empty() ? "stdout" : o.output, o.report.empty() ? "" : "; report -> " + o.report,
       r.max_tangent_correction_deg);
   if (const std::string line = exportSummary(o.exports, exported, o.output); !line.empty()) std::cerr << line << "\n";
+  std::cerr << clearanceSummary(r);
 }
 
 }  // namespace spacecurve::tools

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "clearance_options.h"
 #include "cylinder_options.h"
 #include "export_options.h"
 #include "spacecurve/planner/planner.h"
@@ -28,6 +29,7 @@ struct PlanOptions {
   CylinderOptions cylinder;
   std::string effective_config;  ///< JSON object echoed in the report as "config" (yaml_config.h); may be empty
   ExportOptions exports;
+  ClearanceOptions clearance;
 };
 
 /// Registers the subcommand; `options` must outlive the app.
