@@ -35,7 +35,7 @@ function(spacecurve_warnings target)
   endif()
 endfunction()
 
-set(SPACECURVE_MODULES common io filters fitting curves poses planner)
+set(SPACECURVE_MODULES common io filters fitting curves poses planner render)
 add_library(spacecurve
   common/src/kd_tree.cpp
   io/src/atomic_file.cpp
@@ -44,6 +44,7 @@ add_library(spacecurve
   io/src/pcl_point_reader.cpp
   io/src/pcl_header_check.cpp
   io/src/pose_csv.cpp
+  io/src/pose_csv_reader.cpp
   filters/src/merge_duplicates.cpp
   filters/src/radial_outlier_rule.cpp
   filters/src/filters_instantiate.cpp
@@ -65,6 +66,8 @@ add_library(spacecurve
   poses/src/surface_normal.cpp
   planner/src/planner.cpp
   planner/src/plan_report_json.cpp
+  render/src/render_config.cpp
+  render/src/path_scene.cpp
 )
 add_library(spacecurve::spacecurve ALIAS spacecurve)
 foreach(module ${SPACECURVE_MODULES})
@@ -77,6 +80,8 @@ target_compile_definitions(spacecurve PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL)
 spacecurve_warnings(spacecurve)
 
+# VTK (off-screen pictures) only in spacecurve_render and the spacecurve-render program.
+add_subdirectory(render)
 add_subdirectory(tools)
 if(SPACECURVE_BUILD_BENCHMARKS)
   add_subdirectory(tools/bench)

@@ -64,6 +64,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
                   "A pose farther than this from the scan is an error; 0 = 2% of the scan's diagonal")
       ->check(CLI::NonNegativeNumber);
   addCylinderOptions(cmd, o.cylinder);
+  addPlanPngOptions(cmd, o.png);
   return cmd;
 }
 
@@ -87,6 +88,7 @@ void runPlan(PlanOptions& o) {
       std::filesystem::weakly_canonical(std::filesystem::absolute(o.output)) ==
           std::filesystem::weakly_canonical(std::filesystem::absolute(o.report)))
     throw OutputError(o.report + ": --report is the same file as --output; expected two files");
+  checkPlanPng(o.png, {o.input, o.surface_cloud}, {o.output, o.report});
 
   io::ReadOptions read_options;
   read_options.columns = splitCommas(o.columns);
@@ -110,6 +112,7 @@ void runPlan(PlanOptions& o) {
   }
   if (csv) csv->finish();  // both written and synced before either appears
   if (report) report->finish();
+  writePlanPng(o.png, o.input, o.columns, result.poses);  // before them: a failed picture publishes nothing
   if (csv) csv->commit();
   if (report) report->commit();
   if (!csv) io::writePoseCsv(std::cout, result.poses);

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cylinder_options.h"
+#include "plan_png.h"
 #include "spacecurve/planner/planner.h"
 
 namespace spacecurve::tools {
@@ -25,6 +26,7 @@ struct PlanOptions {
   std::string viewpoint;
   planner::PlannerConfig config;
   CylinderOptions cylinder;
+  PlanPngOptions png;  ///< --png and the picture options
 };
 
 /// Registers the subcommand; `options` must outlive the app.

@@ -7,6 +7,8 @@
 
 #include "fit_cylinder_command.h"
 #include "plan_command.h"
+#include "render_command.h"
+#include "render_launcher.h"
 #include "spacecurve/common/error.h"
 
 int main(int argc, char** argv) {
@@ -20,6 +22,8 @@ int main(int argc, char** argv) {
   CLI::App* plan = spacecurve::tools::addPlanCommand(app, plan_options);
   spacecurve::tools::FitCylinderOptions fit_options;
   CLI::App* fit = spacecurve::tools::addFitCylinderCommand(app, fit_options);
+  spacecurve::tools::RenderCommandOptions render_options;
+  CLI::App* render = spacecurve::tools::addRenderCommand(app, render_options);
 
   try {
     app.parse(argc, argv);
@@ -36,6 +40,9 @@ int main(int argc, char** argv) {
   try {
     if (plan->parsed()) spacecurve::tools::runPlan(plan_options);
     if (fit->parsed()) spacecurve::tools::runFitCylinder(fit_options);
+    if (render->parsed()) spacecurve::tools::runRenderCommand(render_options);
+  } catch (const spacecurve::tools::ReportedError& e) {  // spacecurve-render printed its own error line
+    return static_cast<int>(e.exitCode());
   } catch (const spacecurve::Error& e) {
     std::cerr << "spacecurve: error: " << e.what() << "\n";
     return static_cast<int>(e.exitCode());

@@ -1,0 +1,39 @@
+#pragma once
+/// \file path_scene.h
+/// \brief The geometry of a picture of a planned path, like the paper's Fig. 5: the target points, the
+/// spline as the polyline through the poses, and short k, m, b segments at every N-th pose. VTK-free.
+
+#include <cstddef>
+#include <vector>
+
+#include "spacecurve/common/types.h"
+#include "spacecurve/poses/pose.h"
+#include "spacecurve/render/render_config.h"
+
+namespace spacecurve::render {
+
+/// \brief One drawn frame: the pose's point and its unit axes.
+struct FrameGlyph {
+  Eigen::Vector3d origin, k, m, b;
+};
+
+/// \brief What is drawn, in the input's units.
+struct PathScene {
+  Points3 targets;  ///< drawn as dots
+  Points3 path;     ///< the pose points in travel order, joined by a polyline
+  bool closed = false;  ///< the polyline also joins the last point to the first
+  std::vector<FrameGlyph> frames;
+  double frame_length = 0.0;  ///< length of each drawn k, m, b segment
+};
+
+/// The frame spacing used when `frames_every` is 0: the smallest N that draws at most `max_frames` frames.
+std::size_t autoFramesEvery(std::size_t poses, std::size_t max_frames = RenderConfig::kAutoFrames);
+
+/// \brief Builds the scene: frames at poses 0, N, 2N, ... (N = `config.frames_every`, or automatic); the
+/// automatic frame length is 0.8 of the mean path length between drawn frames, at most 8 % of the
+/// scene's bounding-box diagonal (and that diagonal's 5 % for a single pose).
+/// \throws DataError when there are no poses.
+PathScene buildPathScene(const Points3& targets, const std::vector<poses::Pose>& poses, bool closed,
+                         const RenderConfig& config);
+
+}  // namespace spacecurve::render

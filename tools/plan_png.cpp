@@ -1,0 +1,58 @@
+#include "plan_png.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "render_launcher.h"
+#include "spacecurve/common/error.h"
+#include "spacecurve/io/atomic_file.h"
+#include "spacecurve/io/pose_csv.h"
+
+namespace spacecurve::tools {
+namespace fs = std::filesystem;
+
+void addPlanPngOptions(CLI::App* cmd, PlanPngOptions& o) {
+  CLI::Option* png = cmd->add_option("--png", o.png, "Also draw the targets, the path and its frames to this PNG");
+  addRenderOptions(cmd, o.render, png);
+}
+
+void checkPlanPng(PlanPngOptions& o, const std::vector<std::string>& inputs, const std::vector<std::string>& outputs) {
+  if (o.png.empty()) return;
+  finishRenderOptions(o.render);
+  std::vector<std::string> taken = inputs;
+  taken.insert(taken.end(), outputs.begin(), outputs.end());
+  io::checkOutputPath(o.png, taken);
+  if (o.png.size() < 4 || o.png.compare(o.png.size() - 4, 4, ".png") != 0)
+    throw ConfigError("--png " + o.png + ": expected a file name ending in .png");
+}
+
+void writePlanPng(const PlanPngOptions& o, const std::string& input, const std::string& columns,
+                  const std::vector<poses::Pose>& poses) {
+  if (o.png.empty()) return;
+  // The poses go to the renderer as a private pose CSV (its `u` column tells whether the curve closes).
+  std::string temp = (fs::temp_directory_path() / "spacecurve-poses-XXXXXX").string();
+  const int fd = ::mkstemp(temp.data());
+  if (fd < 0) throw OutputError("cannot create a temporary pose file for the renderer in " + fs::temp_directory_path().string());
+  ::close(fd);
+  struct Remove {
+    std::string path;
+    ~Remove() { std::remove(path.c_str()); }
+  } remove{temp};
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    io::writePoseCsv(out, poses);
+    if (!out.flush()) throw OutputError(temp + ": cannot write the temporary pose file for the renderer");
+  }
+  std::vector<std::string> args = {"--output=" + o.png, "--poses=" + temp, "--quiet"};
+  if (!columns.empty()) args.push_back("--columns=" + columns);
+  const std::vector<std::string> picture = renderArguments(o.render);
+  args.insert(args.end(), picture.begin(), picture.end());
+  args.insert(args.end(), {"--", input});
+  const int code = runRenderer(args);
+  if (code != 0) throw ReportedError(code);
+}
+
+}  // namespace spacecurve::tools

@@ -1,0 +1,69 @@
+// The `spacecurve-render` program: everything of `spacecurve render`, with the VTK code linked in.
+// `spacecurve render` and `spacecurve plan --png` run it, so that `spacecurve` itself starts without VTK.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <pcl/console/print.h>
+
+#include "render_options.h"
+#include "spacecurve/common/error.h"
+#include "spacecurve/io/point_reader.h"
+#include "spacecurve/io/pose_csv_reader.h"
+#include "spacecurve/planner/planner.h"
+#include "spacecurve/render/path_renderer.h"
+#include "text_lists.h"
+
+namespace {
+using namespace spacecurve;
+
+void draw(const tools::RenderCommandOptions& o) {
+  io::ReadOptions read_options;
+  read_options.columns = tools::splitCommas(o.columns);
+  const io::PointSet input = io::readPoints(o.input, read_options);
+  io::PoseTable table;
+  if (!o.poses.empty()) {
+    table = io::readPoseCsv(o.poses);
+  } else {
+    planner::PlannerConfig config;
+    config.method = planner::parseMethod(o.method);
+    planner::PlanResult result = planner::plan(input, config);
+    table.poses = std::move(result.poses);
+    table.closed = result.report.closed;
+  }
+  const render::PathScene scene = render::buildPathScene(input.points, table.poses, table.closed, o.render.config);
+  render::renderPathPng(scene, o.render.config, o.output);
+  if (!o.quiet)
+    std::cerr << fmt::format("spacecurve render: {} points, {} poses ({}), {} frames of length {:.4g} -> {} ({}x{}, view {})\n",
+                             scene.targets.size(), scene.path.size(), scene.closed ? "closed" : "open",
+                             scene.frames.size(), scene.frame_length, o.output, o.render.config.width,
+                             o.render.config.height, o.render.view);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"spacecurve-render: target points, the planned path and its frames to a PNG (run by spacecurve render)"};
+  tools::RenderCommandOptions options;
+  tools::addRenderCommandOptions(&app, options);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "spacecurve: error: " << e.what() << " (see --help)\n";
+    return static_cast<int>(ExitCode::kUsage);
+  }
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  try {
+    tools::checkRenderCommand(options);
+    draw(options);
+  } catch (const Error& e) {
+    std::cerr << "spacecurve: error: " << e.what() << "\n";
+    return static_cast<int>(e.exitCode());
+  } catch (const std::exception& e) {
+    std::cerr << "spacecurve: internal error: " << e.what() << "\n";
+    return static_cast<int>(ExitCode::kInternal);
+  }
+  return static_cast<int>(ExitCode::kOk);
+}

@@ -1,0 +1,67 @@
+#include "render_options.h"
+
+#include "spacecurve/common/error.h"
+#include "spacecurve/io/atomic_file.h"
+#include "spacecurve/io/pose_csv.h"
+
+namespace spacecurve::tools {
+
+void addRenderOptions(CLI::App* cmd, RenderOptions& o, CLI::Option* needs) {
+  render::RenderConfig& c = o.config;
+  std::vector<CLI::Option*> added = {
+      cmd->add_option("--width", c.width, "Picture width in pixels, 16-8192")->capture_default_str(),
+      cmd->add_option("--height", c.height, "Picture height in pixels, 16-8192")->capture_default_str(),
+      cmd->add_option("--view", o.view, "Seen from: iso, x, y, z, -x, -y, -z, or AZIMUTH,ELEVATION in degrees")
+          ->capture_default_str(),
+      cmd->add_option("--frames-every", c.frames_every, "Draw the frame (k red, m green, b blue) of every N-th pose; "
+                                                         "0 = automatic, at most 60 frames")
+          ->check(CLI::NonNegativeNumber)->capture_default_str(),
+      cmd->add_option("--frame-length", c.frame_length, "Length of the drawn k, m, b segments (input units); 0 = automatic")
+          ->check(CLI::NonNegativeNumber)->capture_default_str()};
+  if (needs != nullptr)
+    for (CLI::Option* option : added) option->needs(needs);
+}
+
+void finishRenderOptions(RenderOptions& o) {
+  o.config.view = render::parseView(o.view);
+  o.config.validate();
+}
+
+std::vector<std::string> renderArguments(const RenderOptions& o) {
+  return {"--width=" + std::to_string(o.config.width), "--height=" + std::to_string(o.config.height),
+          "--view=" + o.view, "--frames-every=" + std::to_string(o.config.frames_every),
+          "--frame-length=" + io::formatNumber(o.config.frame_length)};
+}
+
+void addRenderCommandOptions(CLI::App* cmd, RenderCommandOptions& o) {
+  cmd->add_option("input", o.input, "Target points: .csv .txt .tsv .xyz .pcd .ply (drawn as dots)")->required();
+  cmd->add_option("--poses", o.poses, "Pose CSV of 'spacecurve plan -o'; without it the points are planned "
+                                      "with the defaults of --method");
+  cmd->add_option("-o,--output", o.output, "PNG file to write")->required();
+  cmd->add_option("--columns", o.columns, "Text fields of x,y,z: names (nx,ny,nz) or 0-based indices (3,4,5)");
+  cmd->add_option("--method", o.method, "Without --poses: robust or paper")
+      ->check(CLI::IsMember({"robust", "paper"}))->capture_default_str();
+  cmd->add_flag("-q,--quiet", o.quiet, "No summary line on standard error (errors are still printed)");
+  addRenderOptions(cmd, o.render);
+}
+
+void checkRenderCommand(RenderCommandOptions& o) {
+  finishRenderOptions(o.render);
+  io::checkOutputPath(o.output, {o.input, o.poses});
+  if (o.output.size() < 4 || o.output.compare(o.output.size() - 4, 4, ".png") != 0)
+    throw ConfigError("-o " + o.output + ": expected a file name ending in .png");
+}
+
+std::vector<std::string> renderCommandArguments(const RenderCommandOptions& o) {
+  // name=value forms and "--" before the input, so that no value is taken for an option.
+  std::vector<std::string> args = {"--output=" + o.output, "--method=" + o.method};
+  if (!o.poses.empty()) args.push_back("--poses=" + o.poses);
+  if (!o.columns.empty()) args.push_back("--columns=" + o.columns);
+  if (o.quiet) args.emplace_back("--quiet");
+  const std::vector<std::string> picture = renderArguments(o.render);
+  args.insert(args.end(), picture.begin(), picture.end());
+  args.insert(args.end(), {"--", o.input});
+  return args;
+}
+
+}  // namespace spacecurve::tools
