@@ -5,8 +5,11 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include "progress_options.h"
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/progress_bar.h"
 #include "text_lists.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/point_reader.h"
@@ -65,6 +68,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
       ->check(CLI::NonNegativeNumber);
   addCylinderOptions(cmd, o.cylinder);
   addPlanPngOptions(cmd, o.png);
+  addQuietFlag(cmd, o.quiet);
   return cmd;
 }
 
@@ -90,8 +94,11 @@ void runPlan(PlanOptions& o) {
     throw OutputError(o.report + ": --report is the same file as --output; expected two files");
   checkPlanPng(o.png, {o.input, o.surface_cloud}, {o.output, o.report});
 
+  ProgressBar bar(std::cerr, progressWanted(o.quiet, STDERR_FILENO));
+  o.config.progress = bar.hook();
   io::ReadOptions read_options;
   read_options.columns = splitCommas(o.columns);
+  read_options.progress = bar.hook();
   const io::PointSet input = io::readPoints(o.input, read_options);
   if (!o.surface_cloud.empty()) {
     io::PointSet scan = io::readPoints(o.surface_cloud);
@@ -100,6 +107,7 @@ void runPlan(PlanOptions& o) {
   }
   o.config.validate();
   const planner::PlanResult result = planner::plan(input, o.config);
+  bar.finish();
 
   std::optional<io::AtomicFile> csv, report;
   if (!o.output.empty()) {
@@ -118,7 +126,8 @@ void runPlan(PlanOptions& o) {
   if (!csv) io::writePoseCsv(std::cout, result.poses);
 
   const planner::PlanReport& r = result.report;
-  std::cerr << fmt::format(
+  if (!o.quiet)
+    std::cerr << fmt::format(
       "spacecurve plan: {} points read, {} outlier(s) removed, {} duplicate(s) merged (radius {:.4g}), {} targets, "
       "{}, {} poses -> {}{}; largest tangent correction {:.4g} deg\n",
       r.points_read, r.outliers.size(), r.duplicates_merged, r.merge_radius, r.targets, r.closed ? "closed" : "open",

@@ -27,6 +27,7 @@ struct PlanOptions {
   planner::PlannerConfig config;
   CylinderOptions cylinder;
   PlanPngOptions png;  ///< --png and the picture options
+  bool quiet = false;  ///< --quiet: no progress bar, no summary line
 };
 
 /// Registers the subcommand; `options` must outlive the app.

@@ -221,6 +221,7 @@ PointSet parseTextPoints(std::string_view text, const std::string& name, const R
   set.group_count = selection.size();
   std::vector<Points3> groups(selection.size());
   for (std::size_t l = has_header ? 1 : 0; l < lines.size(); ++l) {
+    if ((l & 0xFFFF) == 0) options.progress("reading points", l, lines.size());
     const Line& line = lines[l];
     const std::vector<Field> fields = split(line.text, delimiter);
     if (fields.size() != field_count)

@@ -81,6 +81,8 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   std::vector<std::size_t> kept;
   Axis axis = Axis::z();
   const bool has_axis = config.normalKind() != NormalKind::kSurface;
+  constexpr std::size_t kStages = 5;  // for the progress hook: outliers, duplicates, order, spline, poses
+  config.progress(config.method == Method::kRobust && has_axis ? "fitting the cylinder" : "removing outliers", 0, kStages);
   if (config.method == Method::kPaper) {
     const filters::RadialOutlierResult radial = filters::findRadialOutliers(input.points, config.outliers);
     report.outlier_rule = config.outliers;
@@ -114,6 +116,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   }
 
   // Near-duplicates where views overlap become one target.
+  config.progress("merging duplicates", 1, kStages);
   const filters::DuplicateMergeResult merged =
       filters::mergeDuplicates(pick(input.points, kept), config.duplicates);
   report.merge_radius = merged.radius;
@@ -136,6 +139,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   // Order: the paper by angle about z; kRobust along the curve (helices, seams), travel counter-clockwise
   // about the recovered axis.
   report.order = config.orderMethod();
+  config.progress("ordering the targets", 2, kStages);
   std::vector<double> parameter;
   Points3 targets;
   if (report.order == OrderMethod::kAngle) {
@@ -170,6 +174,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   // Section 3.1: cubic spline through the ordered targets (or a smoothing spline near dense samples).
   report.parameterization = config.parameterization;
   report.smoothing = config.smoothing;
+  config.progress("fitting the spline", 3, kStages);
   curves::CubicSpline3 spline;
   if (config.smoothing > 0.0) {
     spline = fitting::smoothingSpline(targets, config.smoothing, parameter.empty() ? nullptr : &parameter, report.closed);
@@ -183,6 +188,8 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
 
   // Sampling, tangents, normals, frames: eq. (1)-(5). kRobust departs from eq. (3) (b is radial from the
   // recovered axis) and from eq. (1)-(2) (k is the spline's derivative).
+  const char* pose_stage = config.normalKind() == NormalKind::kSurface ? "surface normals and poses" : "estimating poses";
+  config.progress(pose_stage, 4, kStages);
   const poses::ZAxisNormal z_normals;
   const poses::CylinderNormal axis_normals(axis);
   std::unique_ptr<poses::SurfaceNormal> surface_normals;
@@ -268,6 +275,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     }
   }
   result.poses = std::move(estimated.poses);
+  config.progress(pose_stage, kStages, kStages);
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "spacecurve/common/progress.h"
 #include "spacecurve/io/point_set.h"
 
 namespace spacecurve::io {
@@ -16,6 +17,8 @@ struct ReadOptions {
   /// column indices (`3`, `4`, `5`). Empty: the header's `x`, `y`, `z` fields, or the only three columns
   /// of a headerless file. A headerless file with other than three columns needs this.
   std::vector<std::string> columns;
+  /// Called every 65536 rows of a text file ("reading points", rows done, rows); may be empty.
+  ProgressHook progress;
 };
 
 /// \brief Reads the points of `path`, choosing the reader by extension.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "spacecurve/common/progress.h"
 #include "spacecurve/common/types.h"
 #include "spacecurve/curves/angle_ordering.h"
 #include "spacecurve/curves/curve_sampler.h"
@@ -58,6 +59,7 @@ struct PlannerConfig {
   poses::SurfaceNormalConfig surface_normals;  ///< including the viewpoint (out of the material)
   bool project_to_surface = false;          ///< kSurface: move each pose onto the fitted surface
   std::size_t min_targets = 4;             ///< fewer distinct targets after cleaning is an error
+  ProgressHook progress;                   ///< called at each stage (stage, stages done, stages); may be empty
 
   NormalKind normalKind() const {
     if (normal) return *normal;

@@ -1,0 +1,55 @@
+#pragma once
+/// \file progress_bar.h
+/// \brief A one-line progress bar on a terminal for steps that take longer than about a second.
+
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "spacecurve/common/progress.h"
+
+namespace spacecurve {
+
+/// True when a bar should be drawn on `fd`: not `quiet`, and `fd` is a terminal (not a file or a pipe).
+bool progressWanted(bool quiet, int fd);
+
+/// \brief Draws `stage [########............]  40%  1.2 s` on one line, redrawn in place with `\r`.
+/// \details Nothing is drawn until a stage has run for `delay` seconds, then at most once per `interval`
+/// (and once more when `done == total`), so short runs print nothing at all. A new stage name restarts the
+/// delay. `finish()` (or the destructor) erases the line if anything was drawn. Disabled, it draws nothing.
+class ProgressBar {
+ public:
+  struct Config {
+    double delay = 1.0;     ///< seconds a stage runs before its bar appears
+    double interval = 0.1;  ///< seconds between redraws
+    int width = 24;         ///< characters of the bar itself
+  };
+  using Clock = std::function<double()>;  ///< seconds from any fixed start
+
+  ProgressBar(std::ostream& out, bool enabled);
+  ProgressBar(std::ostream& out, bool enabled, Config config, Clock clock);
+  ~ProgressBar();
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+
+  void update(const char* stage, std::size_t done, std::size_t total);
+  /// Erases the bar, if one is shown; the next line of output starts clean.
+  void finish();
+  /// A hook for the stages' configs; valid while this bar lives.
+  ProgressHook hook();
+  bool shown() const { return shown_; }
+
+  /// The text of one bar (without `\r` and the erase sequence), e.g. for tests.
+  static std::string format(const std::string& stage, std::size_t done, std::size_t total, double seconds, int width);
+
+ private:
+  std::ostream& out_;
+  bool enabled_;
+  Config config_;
+  Clock clock_;
+  std::string stage_;
+  double stage_start_ = 0.0, last_draw_ = -1e300;
+  bool shown_ = false;
+};
+
+}  // namespace spacecurve
