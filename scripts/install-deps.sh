@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
 # Installs what spacecurve needs to build and test, from Debian 12's archive.
+# xvfb and libgl1-mesa-dri (Mesa's software OpenGL): spacecurve-render draws off-screen through X, because
+# Debian's VTK 9.1 has no OSMesa or EGL; it starts its own Xvfb when there is no display, so no xvfb-run or
+# xauth is needed. libpng-dev: the picture tests decode the PNGs with libpng, independently of VTK.
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -8,6 +11,7 @@ PACKAGES=(
   libpcl-dev libeigen3-dev libnanoflann-dev libcgal-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev
+  xvfb libgl1-mesa-dri libpng-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

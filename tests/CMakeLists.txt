@@ -50,3 +50,20 @@ spacecurve_test(test_cli
   cli/test_cli.cpp)
 add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)
+spacecurve_test(test_common
+  common/test_progress_bar.cpp)
+target_link_libraries(test_common PRIVATE util)  # openpty
+spacecurve_test(test_render
+  render/test_render_config.cpp
+  render/test_path_scene.cpp
+  render/test_pose_csv_reader.cpp)
+# The pictures: `spacecurve render` runs spacecurve-render, which needs an X server. DISPLAY is emptied so
+# that it starts its own Xvfb (package xvfb), the same on a desktop, a server and CI.
+find_package(PNG REQUIRED)
+add_executable(test_render_png render/test_render_png.cpp)
+target_link_libraries(test_render_png PRIVATE GTest::gtest GTest::gtest_main PNG::PNG)
+target_compile_definitions(test_render_png PRIVATE
+  SPACECURVE_SAMPLES_DIR="${SPACECURVE_SAMPLES_DIR}" SPACECURVE_CLI="$<TARGET_FILE:spacecurve_cli>")
+spacecurve_warnings(test_render_png)
+add_dependencies(test_render_png spacecurve_cli spacecurve_render_cli)
+gtest_discover_tests(test_render_png DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "DISPLAY=")

@@ -46,7 +46,7 @@ void ProgressBar::update(const char* stage, std::size_t done, std::size_t total)
   const double elapsed = now - stage_start_;
   if (elapsed < config_.delay) return;
   const bool last = total > 0 && done >= total;
-  if (now - last_draw_ < config_.interval && !(last && shown_)) return;
+  if (now - last_draw_ < config_.interval - 1e-9 && !(last && shown_)) return;  // 1e-9: clock rounding
   out_ << kEraseLine << format(stage_, done, total, elapsed, config_.width) << std::flush;
   last_draw_ = now;
   shown_ = true;
