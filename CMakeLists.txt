@@ -41,9 +41,10 @@ function(spacecurve_warnings target)
   endif()
 endfunction()
 
-set(SPACECURVE_MODULES common io filters fitting curves poses planner)
+set(SPACECURVE_MODULES common io filters fitting curves poses planner render)
 add_library(spacecurve
   common/src/kd_tree.cpp
+  common/src/progress_bar.cpp
   io/src/atomic_file.cpp
   io/src/point_reader.cpp
   io/src/text_point_reader.cpp
@@ -60,6 +61,7 @@ add_library(spacecurve
   io/src/pose_rapid_writer.cpp
   io/src/pose_urscript_writer.cpp
   io/src/octree_file.cpp
+  io/src/pose_csv_reader.cpp
   filters/src/merge_duplicates.cpp
   filters/src/radial_outlier_rule.cpp
   filters/src/filters_instantiate.cpp
@@ -90,6 +92,8 @@ add_library(spacecurve
   poses/src/clearance_check.cpp
   planner/src/planner.cpp
   planner/src/plan_report_json.cpp
+  render/src/render_config.cpp
+  render/src/path_scene.cpp
 )
 add_library(spacecurve::spacecurve ALIAS spacecurve)
 foreach(module ${SPACECURVE_MODULES})
@@ -103,6 +107,8 @@ target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::O
 spacecurve_warnings(spacecurve)
 include(cmake/spacecurve_package.cmake)
 
+# VTK (off-screen pictures) only in spacecurve_render and the spacecurve-render program.
+add_subdirectory(render)
 add_subdirectory(tools)
 if(SPACECURVE_BUILD_BENCHMARKS)
   add_subdirectory(tools/bench)

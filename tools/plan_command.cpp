@@ -6,8 +6,11 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
+#include "progress_options.h"
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/progress_bar.h"
 #include "text_lists.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/point_reader.h"
@@ -70,6 +73,8 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   addCylinderOptions(cmd, o.cylinder);
   addExportOptions(cmd, o.exports);
   addClearanceOptions(cmd, o.clearance);
+  addPlanPngOptions(cmd, o.png);
+  addQuietFlag(cmd, o.quiet);
   return cmd;
 }
 
@@ -95,9 +100,13 @@ void runPlan(PlanOptions& o) {
           std::filesystem::weakly_canonical(std::filesystem::absolute(o.report)))
     throw OutputError(o.report + ": --report is the same file as --output; expected two files");
   checkClearanceOptions(o.clearance, {o.input, o.surface_cloud}, {o.output, o.report});
+  checkPlanPng(o.png, {o.input, o.surface_cloud}, {o.output, o.report});
 
+  ProgressBar bar(std::cerr, progressWanted(o.quiet, STDERR_FILENO));
+  o.config.progress = bar.hook();
   io::ReadOptions read_options;
   read_options.columns = splitCommas(o.columns);
+  read_options.progress = bar.hook();
   const io::PointSet input = io::readPoints(o.input, read_options);
   if (!o.surface_cloud.empty()) {
     io::PointSet scan = io::readPoints(o.surface_cloud);
@@ -108,6 +117,7 @@ void runPlan(PlanOptions& o) {
   o.config.validate();
   const planner::PlanResult result = planner::plan(input, o.config);
   const ExportPath exported = buildExportPath(result.poses, o.exports);
+  bar.finish();
 
   std::optional<io::AtomicFile> csv, report;
   if (!o.output.empty()) {
@@ -129,13 +139,15 @@ void runPlan(PlanOptions& o) {
   if (csv) csv->finish();  // both written and synced before either appears
   if (report) report->finish();
   if (octomap) octomap->finish();
+  writePlanPng(o.png, o.input, o.columns, result.poses);  // before them: a failed picture publishes nothing
   if (csv) csv->commit();
   if (report) report->commit();
   if (octomap) octomap->commit();
   if (!csv) io::writePoses(std::cout, exported.path, o.exports.config);
 
   const planner::PlanReport& r = result.report;
-  std::cerr << fmt::format(
+  if (!o.quiet)
+    std::cerr << fmt::format(
       "spacecurve plan: {} points read, {} outlier(s) removed, {} duplicate(s) merged (radius {:.4g}), {} targets, "
       "{}, {} poses -> {}{}; largest tangent correction {:.4g} deg\n",
       r.points_read, r.outliers.size(), r.duplicates_merged, r.merge_radius, r.targets, r.closed ? "closed" : "open",

@@ -8,6 +8,7 @@
 #include "clearance_options.h"
 #include "cylinder_options.h"
 #include "export_options.h"
+#include "plan_png.h"
 #include "spacecurve/planner/planner.h"
 
 namespace spacecurve::tools {
@@ -30,6 +31,8 @@ struct PlanOptions {
   std::string effective_config;  ///< JSON object echoed in the report as "config" (yaml_config.h); may be empty
   ExportOptions exports;
   ClearanceOptions clearance;
+  PlanPngOptions png;  ///< --png and the picture options
+  bool quiet = false;  ///< --quiet: no progress bar, no summary line
 };
 
 /// Registers the subcommand; `options` must outlive the app.

@@ -9,6 +9,8 @@
 #include "fit_cylinder_command.h"
 #include "plan_command.h"
 #include "yaml_config.h"
+#include "render_command.h"
+#include "render_launcher.h"
 #include "spacecurve/common/error.h"
 #include "spacecurve/version.h"
 
@@ -35,6 +37,8 @@ int main(int argc, char** argv) {
   const auto yaml = spacecurve::tools::addYamlConfig(app);
   spacecurve::tools::ConvertOptions convert_options;
   CLI::App* convert = spacecurve::tools::addConvertCommand(app, convert_options);
+  spacecurve::tools::RenderCommandOptions render_options;
+  CLI::App* render = spacecurve::tools::addRenderCommand(app, render_options);
 
   try {
     app.parse(argc, argv);
@@ -58,6 +62,9 @@ int main(int argc, char** argv) {
     if (plan->parsed()) spacecurve::tools::runPlan(plan_options);
     if (fit->parsed()) spacecurve::tools::runFitCylinder(fit_options);
     if (convert->parsed()) spacecurve::tools::runConvert(convert_options);
+    if (render->parsed()) spacecurve::tools::runRenderCommand(render_options);
+  } catch (const spacecurve::tools::ReportedError& e) {  // spacecurve-render printed its own error line
+    return static_cast<int>(e.exitCode());
   } catch (const spacecurve::Error& e) {
     std::cerr << "spacecurve: error: " << yaml->locate(e.what()) << "\n";
     return static_cast<int>(e.exitCode());

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "spacecurve/common/progress.h"
 #include "spacecurve/io/point_set.h"
 
 namespace spacecurve::io {
@@ -18,6 +19,8 @@ struct ReadOptions {
   std::vector<std::string> columns;
   /// Also read normals, intensity and colour where the file has them (see PointSet); off for planning.
   bool attributes = false;
+  /// Called every 65536 rows of a text file ("reading points", rows done, rows); may be empty.
+  ProgressHook progress;
 };
 
 /// \brief Reads the points of `path`, choosing the reader by extension.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "spacecurve/common/progress.h"
 #include "spacecurve/common/types.h"
 #include "spacecurve/curves/angle_ordering.h"
 #include "spacecurve/curves/curve_sampler.h"
@@ -69,6 +70,7 @@ struct PlannerConfig {
   /// Optional last stage: the tool's clearance at every pose against this occupancy octree of the scene.
   std::shared_ptr<const poses::OccupancyOctree> scene;
   poses::ClearanceConfig clearance;
+  ProgressHook progress;                   ///< called at each stage (stage, stages done, stages); may be empty
 
   NormalKind normalKind() const {
     if (normal) return *normal;
