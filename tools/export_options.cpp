@@ -9,14 +9,16 @@
 namespace spacecurve::tools {
 
 void addExportOptions(CLI::App* cmd, ExportOptions& o) {
-  o.format_option = cmd->add_option("--format", o.format,
-                                    "Output format: csv json pcd ply krl rapid urscript (default: from -o's extension "
-                                    ".csv .json .pcd .ply .src .mod .script)");
+  o.format_option =
+      cmd->add_option("--format", o.format,
+                      "Output format: csv json pcd ply krl rapid urscript (default: from -o's extension "
+                      ".csv .json .pcd .ply .src .mod .script)");
   cmd->add_option("--units", o.units, "Unit of the input's coordinates: mm or m")->capture_default_str();
   cmd->add_option("--tool-z", o.tool_z, "Robot programs: tool z along b (outward) or against it (inward)")
       ->capture_default_str();
   cmd->add_option("--tcp-offset", o.tcp_offset, "Robot programs: the TCP this far along b (input units)");
-  o.speed_option = cmd->add_option("--speed", o.speed, "Tool speed, input units per second: a time t per pose");
+  o.speed_option =
+      cmd->add_option("--speed", o.speed, "Tool speed, input units per second: a time t per pose");
   o.accel_option = cmd->add_option("--accel", o.accel, "With --speed: ramp up and down at this acceleration");
   cmd->add_option("--approach", o.approach, "Add a pose this far along b before the first (input units)");
   cmd->add_option("--retract", o.retract, "Add a pose this far along b after the last (input units)");
@@ -61,16 +63,17 @@ ExportPath buildExportPath(const std::vector<poses::Pose>& planned, const Export
 std::string exportSummary(const ExportOptions& o, const ExportPath& e, const std::string& output) {
   const bool extra = e.path.hasExtraMoves();
   if (o.config.format == io::PoseFormat::kCsv && !e.timing && !extra) return "";
-  std::string line = fmt::format("spacecurve plan: {} {} poses -> {}", e.path.poses.size(), io::toString(o.config.format),
-                                 output.empty() ? "stdout" : output);
+  std::string line = fmt::format("spacecurve plan: {} {} poses -> {}", e.path.poses.size(),
+                                 io::toString(o.config.format), output.empty() ? "stdout" : output);
   if (extra) line += fmt::format(" (approach {:g}, retract {:g} along b)", o.approach, o.retract);
   if (e.timing) {
     const char* u = poses::toString(o.config.units);
     line += fmt::format("; {:.4g} {} in {:.4g} s at {:g} {}/s", e.timing->length, u, e.timing->duration,
                         e.timing->peak_speed, u);
     if (o.timing->accel > 0.0)
-      line += fmt::format(", accel {:g} {}/s^2, ramps of {:.4g} {}{}", o.timing->accel, u, e.timing->ramp_length, u,
-                          e.timing->triangular ? " (triangular: the speed is never reached)" : "");
+      line +=
+          fmt::format(", accel {:g} {}/s^2, ramps of {:.4g} {}{}", o.timing->accel, u, e.timing->ramp_length,
+                      u, e.timing->triangular ? " (triangular: the speed is never reached)" : "");
   }
   return line;
 }

@@ -7,7 +7,9 @@
 namespace spacecurve::io::detail {
 
 namespace {
-nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return nlohmann::ordered_json::array({v.x(), v.y(), v.z()}); }
+nlohmann::ordered_json vec(const Eigen::Vector3d& v) {
+  return nlohmann::ordered_json::array({v.x(), v.y(), v.z()});
+}
 }  // namespace
 
 void writeJson(std::ostream& out, const poses::ToolPath& path, const ExportConfig& config) {

@@ -17,17 +17,20 @@ void writeKrl(std::ostream& out, const poses::ToolPath& path, const ExportConfig
   out << "&ACCESS RVP\n&REL 1\nDEF " << config.program_name << "( )\n"
       << "; " << programSummary(path, config, "mm and degrees") << "\n"
       << "; A B C: intrinsic Z-Y'-X'' Euler angles, R = Rz(A) * Ry(B) * Rx(C); set $BASE and $TOOL first\n";
-  if (config.speed > 0.0) out << "$VEL.CP = " << fixed(config.speed * to_m, 6) << " ; m/s\n";
-  else out << "; no --speed: $VEL.CP as set on the controller\n";
+  if (config.speed > 0.0)
+    out << "$VEL.CP = " << fixed(config.speed * to_m, 6) << " ; m/s\n";
+  else
+    out << "; no --speed: $VEL.CP as set on the controller\n";
   if (config.accel > 0.0) out << "$ACC.CP = " << fixed(config.accel * to_m, 6) << " ; m/s^2\n";
   out << "$APO.CDIS = 0.1 ; mm\n";
   for (std::size_t i = 0; i < path.poses.size(); ++i) {
     const poses::Pose pose = robotPose(path.poses[i], config, to_mm);
     const poses::EulerZyx e = poses::eulerZyxFromMatrix(pose.world_T_tool.linear());
     const Eigen::Vector3d p = pose.position();
-    out << fmt::format("LIN {{X {}, Y {}, Z {}, A {}, B {}, C {}}}{} ; {} {}", fixed(p.x(), 6), fixed(p.y(), 6),
-                       fixed(p.z(), 6), fixed(e.a * deg, 6), fixed(e.b * deg, 6), fixed(e.c * deg, 6),
-                       i + 1 < path.poses.size() ? " C_DIS" : "", poses::toString(path.kinds[i]), i);
+    out << fmt::format("LIN {{X {}, Y {}, Z {}, A {}, B {}, C {}}}{} ; {} {}", fixed(p.x(), 6),
+                       fixed(p.y(), 6), fixed(p.z(), 6), fixed(e.a * deg, 6), fixed(e.b * deg, 6),
+                       fixed(e.c * deg, 6), i + 1 < path.poses.size() ? " C_DIS" : "",
+                       poses::toString(path.kinds[i]), i);
     if (path.timed()) out << ", t = " << fixed(path.t[i], 4) << " s";
     out << '\n';
   }

@@ -24,8 +24,8 @@ void writePcd(std::ostream& out, const poses::ToolPath& path) {
   cloud.height = 1;
   out << pcl::PCDWriter::generateHeader(cloud) << "DATA ascii\n";
   for (const pcl::PointNormal& p : cloud)
-    out << fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {:.9g} {:.9g} {:.9g}\n", p.x, p.y, p.z, p.normal_x, p.normal_y,
-                       p.normal_z, p.curvature);
+    out << fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {:.9g} {:.9g} {:.9g}\n", p.x, p.y, p.z, p.normal_x,
+                       p.normal_y, p.normal_z, p.curvature);
 }
 
 }  // namespace spacecurve::io::detail

@@ -24,7 +24,8 @@ void writePly(std::ostream& out, const poses::ToolPath& path, const ExportConfig
   const double length = config.frame_length > 0.0 ? config.frame_length : automaticFrameLength(path);
   const std::size_t n = path.poses.size();
   out << "ply\nformat ascii 1.0\n"
-      << "comment spacecurve poses: vertex 4i is pose i's position p, 4i+1..4i+3 are p + L k, p + L m, p + L b\n"
+      << "comment spacecurve poses: vertex 4i is pose i's position p, 4i+1..4i+3 are p + L k, p + L m, p + L "
+         "b\n"
       << "comment frame_length " << formatNumber(length) << "\n"
       << "comment units " << poses::toString(config.units) << "\n"
       << "element vertex " << 4 * n << "\nproperty double x\nproperty double y\nproperty double z\n"
@@ -35,13 +36,13 @@ void writePly(std::ostream& out, const poses::ToolPath& path, const ExportConfig
     const Eigen::Vector3d p = pose.position();
     const Eigen::Vector3d tips[4] = {p, p + length * pose.k(), p + length * pose.m(), p + length * pose.b()};
     for (int v = 0; v < 4; ++v)
-      out << formatNumber(tips[v].x()) << ' ' << formatNumber(tips[v].y()) << ' ' << formatNumber(tips[v].z()) << ' '
-          << int(kColours[v][0]) << ' ' << int(kColours[v][1]) << ' ' << int(kColours[v][2]) << '\n';
+      out << formatNumber(tips[v].x()) << ' ' << formatNumber(tips[v].y()) << ' ' << formatNumber(tips[v].z())
+          << ' ' << int(kColours[v][0]) << ' ' << int(kColours[v][1]) << ' ' << int(kColours[v][2]) << '\n';
   }
   for (std::size_t i = 0; i < n; ++i)
     for (int axis = 1; axis < 4; ++axis)
-      out << 4 * i << ' ' << 4 * i + axis << ' ' << int(kColours[axis][0]) << ' ' << int(kColours[axis][1]) << ' '
-          << int(kColours[axis][2]) << '\n';
+      out << 4 * i << ' ' << 4 * i + axis << ' ' << int(kColours[axis][0]) << ' ' << int(kColours[axis][1])
+          << ' ' << int(kColours[axis][2]) << '\n';
   for (std::size_t i = 0; i + 1 < n; ++i) out << 4 * i << ' ' << 4 * (i + 1) << " 160 160 160\n";
 }
 

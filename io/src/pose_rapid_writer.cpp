@@ -12,7 +12,8 @@ void writeRapid(std::ostream& out, const poses::ToolPath& path, const ExportConf
   const double to_m = poses::lengthScale(config.units, poses::LengthUnit::kMetre);
   out << "MODULE " << config.program_name << "\n"
       << "  ! " << programSummary(path, config, "mm") << "\n"
-      << "  ! robtarget orientation: unit quaternion [q1 = w, q2 = x, q3 = y, q4 = z]; tool0 and wobj0 stand for"
+      << "  ! robtarget orientation: unit quaternion [q1 = w, q2 = x, q3 = y, q4 = z]; tool0 and wobj0 stand "
+         "for"
          " your tool and work object\n";
   std::string speed = "v100";
   if (config.speed > 0.0) {
@@ -28,11 +29,11 @@ void writeRapid(std::ostream& out, const poses::ToolPath& path, const ExportConf
     const poses::Pose pose = robotPose(path.poses[i], config, to_mm);
     const Eigen::Quaterniond q = pose.quaternion();  // normalised, w >= 0
     const Eigen::Vector3d p = pose.position();
-    out << fmt::format("    MoveL [[{},{},{}],[{},{},{},{}],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], {}, {}, tool0"
-                       " \\WObj:=wobj0; ! {} {}",
-                       fixed(p.x(), 6), fixed(p.y(), 6), fixed(p.z(), 6), fixed(q.w(), 9), fixed(q.x(), 9),
-                       fixed(q.y(), 9), fixed(q.z(), 9), speed, i + 1 < path.poses.size() ? "z0" : "fine",
-                       poses::toString(path.kinds[i]), i);
+    out << fmt::format(
+        "    MoveL [[{},{},{}],[{},{},{},{}],[0,0,0,0],[9E9,9E9,9E9,9E9,9E9,9E9]], {}, {}, tool0"
+        " \\WObj:=wobj0; ! {} {}",
+        fixed(p.x(), 6), fixed(p.y(), 6), fixed(p.z(), 6), fixed(q.w(), 9), fixed(q.x(), 9), fixed(q.y(), 9),
+        fixed(q.z(), 9), speed, i + 1 < path.poses.size() ? "z0" : "fine", poses::toString(path.kinds[i]), i);
     if (path.timed()) out << ", t = " << fixed(path.t[i], 4) << " s";
     out << '\n';
   }

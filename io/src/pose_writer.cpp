@@ -19,8 +19,12 @@ struct FormatName {
   const char* extension;
 };
 constexpr FormatName kFormats[] = {
-    {PoseFormat::kCsv, "csv", ".csv"},     {PoseFormat::kJson, "json", ".json"},   {PoseFormat::kPcd, "pcd", ".pcd"},
-    {PoseFormat::kPly, "ply", ".ply"},     {PoseFormat::kKrl, "krl", ".src"},      {PoseFormat::kRapid, "rapid", ".mod"},
+    {PoseFormat::kCsv, "csv", ".csv"},
+    {PoseFormat::kJson, "json", ".json"},
+    {PoseFormat::kPcd, "pcd", ".pcd"},
+    {PoseFormat::kPly, "ply", ".ply"},
+    {PoseFormat::kKrl, "krl", ".src"},
+    {PoseFormat::kRapid, "rapid", ".mod"},
     {PoseFormat::kUrScript, "urscript", ".script"},
 };
 }  // namespace
@@ -28,7 +32,8 @@ constexpr FormatName kFormats[] = {
 PoseFormat parsePoseFormat(const std::string& name) {
   for (const FormatName& f : kFormats)
     if (name == f.name) return f.format;
-  throw ConfigError("--format: unknown format '" + name + "'; expected csv, json, pcd, ply, krl, rapid or urscript");
+  throw ConfigError("--format: unknown format '" + name +
+                    "'; expected csv, json, pcd, ply, krl, rapid or urscript");
 }
 
 const char* toString(PoseFormat format) {
@@ -39,7 +44,8 @@ const char* toString(PoseFormat format) {
 
 std::optional<PoseFormat> poseFormatFromExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   for (const FormatName& f : kFormats)
     if (ext == f.extension) return f.format;
   return std::nullopt;
@@ -69,7 +75,8 @@ void ExportConfig::validate() const {
   if ((format == PoseFormat::kPcd || format == PoseFormat::kPly) && (speed > 0.0 || accel > 0.0))
     throw ConfigError(std::string("--speed: a ") + toString(format) +
                       " file carries no times; expected csv, json or a robot program");
-  if (!std::isfinite(frame_length) || frame_length < 0.0) throw ConfigError("frame length: expected a number >= 0");
+  if (!std::isfinite(frame_length) || frame_length < 0.0)
+    throw ConfigError("frame length: expected a number >= 0");
   if (program_name.empty() || !std::isalpha(static_cast<unsigned char>(program_name[0])))
     throw ConfigError("program name '" + program_name + "': expected a name starting with a letter");
 }
@@ -79,13 +86,20 @@ void writePoses(std::ostream& out, const poses::ToolPath& path, const ExportConf
   if (path.kinds.size() != path.poses.size() || (path.timed() && path.t.size() != path.poses.size()))
     throw DataError("tool path: kinds or times do not match the poses; expected one of each per pose");
   switch (config.format) {
-    case PoseFormat::kCsv: return detail::writeCsv(out, path);
-    case PoseFormat::kJson: return detail::writeJson(out, path, config);
-    case PoseFormat::kPcd: return detail::writePcd(out, path);
-    case PoseFormat::kPly: return detail::writePly(out, path, config);
-    case PoseFormat::kKrl: return detail::writeKrl(out, path, config);
-    case PoseFormat::kRapid: return detail::writeRapid(out, path, config);
-    case PoseFormat::kUrScript: return detail::writeUrScript(out, path, config);
+    case PoseFormat::kCsv:
+      return detail::writeCsv(out, path);
+    case PoseFormat::kJson:
+      return detail::writeJson(out, path, config);
+    case PoseFormat::kPcd:
+      return detail::writePcd(out, path);
+    case PoseFormat::kPly:
+      return detail::writePly(out, path, config);
+    case PoseFormat::kKrl:
+      return detail::writeKrl(out, path, config);
+    case PoseFormat::kRapid:
+      return detail::writeRapid(out, path, config);
+    case PoseFormat::kUrScript:
+      return detail::writeUrScript(out, path, config);
   }
 }
 
@@ -114,8 +128,8 @@ poses::Pose robotPose(const poses::Pose& pose, const ExportConfig& config, doubl
 std::string programSummary(const poses::ToolPath& path, const ExportConfig& config, const char* units) {
   return fmt::format("spacecurve: {} poses in {}; tool z {} (the paper's b {}), TCP offset {} {} along b",
                      path.poses.size(), units, poses::toString(config.tool.tool_z),
-                     config.tool.tool_z == poses::ToolZ::kInward ? "reversed" : "kept", config.tool.tcp_offset,
-                     poses::toString(config.units));
+                     config.tool.tool_z == poses::ToolZ::kInward ? "reversed" : "kept",
+                     config.tool.tcp_offset, poses::toString(config.units));
 }
 
 }  // namespace detail

@@ -12,7 +12,8 @@ namespace spacecurve::poses {
 namespace {
 void checkDistance(double d, const char* option) {
   if (!std::isfinite(d) || d < 0.0)
-    throw ConfigError(fmt::format("{}: {} is not a distance; expected a number >= 0 (input units)", option, d));
+    throw ConfigError(
+        fmt::format("{}: {} is not a distance; expected a number >= 0 (input units)", option, d));
 }
 Pose movedAlongB(const Pose& pose, double distance, double s) {
   Pose out = pose;

@@ -15,7 +15,8 @@ ToolZ parseToolZ(const std::string& name) {
 const char* toString(ToolZ tool_z) { return tool_z == ToolZ::kInward ? "inward" : "outward"; }
 
 void ToolFrameConfig::validate() const {
-  if (!std::isfinite(tcp_offset)) throw ConfigError("--tcp-offset: not a finite number; expected a distance along b");
+  if (!std::isfinite(tcp_offset))
+    throw ConfigError("--tcp-offset: not a finite number; expected a distance along b");
 }
 
 Pose toToolFrame(const Pose& pose, const ToolFrameConfig& config) {

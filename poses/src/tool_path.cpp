@@ -4,9 +4,12 @@ namespace spacecurve::poses {
 
 const char* toString(MoveKind kind) {
   switch (kind) {
-    case MoveKind::kApproach: return "approach";
-    case MoveKind::kRetract: return "retract";
-    case MoveKind::kPath: break;
+    case MoveKind::kApproach:
+      return "approach";
+    case MoveKind::kRetract:
+      return "retract";
+    case MoveKind::kPath:
+      break;
   }
   return "path";
 }

@@ -2,8 +2,8 @@
 // format's conventions itself (Euler Z-Y'-X'' and rotation vectors through Eigen::AngleAxis products,
 // RAPID's w-first quaternions, PLY's frame tips): every pose comes back to 1e-6 mm and 1e-6 rad, including
 // frames at the Euler singularity and rotation vectors at pi.
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -11,9 +11,9 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
+#include <nlohmann/json.hpp>
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/pose_csv.h"
@@ -96,7 +96,8 @@ void expectSame(const std::vector<ReadPose>& read, const std::vector<Eigen::Vect
 
 std::vector<Eigen::Vector3d> positions(const ToolPath& path, double offset = 0.0) {
   std::vector<Eigen::Vector3d> out;
-  for (const Pose& pose : path.poses) out.push_back(pose.world_T_tool.translation() + offset * pose.world_T_tool.linear().col(2));
+  for (const Pose& pose : path.poses)
+    out.push_back(pose.world_T_tool.translation() + offset * pose.world_T_tool.linear().col(2));
   return out;
 }
 
@@ -104,8 +105,9 @@ std::vector<Eigen::Vector3d> positions(const ToolPath& path, double offset = 0.0
 std::vector<Eigen::Matrix3d> rotations(const ToolPath& path, bool inward = false) {
   std::vector<Eigen::Matrix3d> out;
   const Eigen::Matrix3d flip = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  for (const Pose& pose : path.poses) out.push_back(inward ? Eigen::Matrix3d(pose.world_T_tool.linear() * flip)
-                                                           : Eigen::Matrix3d(pose.world_T_tool.linear()));
+  for (const Pose& pose : path.poses)
+    out.push_back(inward ? Eigen::Matrix3d(pose.world_T_tool.linear() * flip)
+                         : Eigen::Matrix3d(pose.world_T_tool.linear()));
   return out;
 }
 
@@ -161,9 +163,12 @@ TEST(PoseWriters, JsonRoundTrips) {
   EXPECT_EQ(doc["speed"].get<double>(), 25.0);
   std::vector<ReadPose> read;
   for (const auto& j : doc["poses"]) {
-    auto v = [&](const char* key) { return Eigen::Vector3d(j[key][0].get<double>(), j[key][1].get<double>(), j[key][2].get<double>()); };
+    auto v = [&](const char* key) {
+      return Eigen::Vector3d(j[key][0].get<double>(), j[key][1].get<double>(), j[key][2].get<double>());
+    };
     read.push_back({v("p"), fromColumns(v("k"), v("m"), v("b"))});
-    const Eigen::Quaterniond q(j["q"][0].get<double>(), j["q"][1].get<double>(), j["q"][2].get<double>(), j["q"][3].get<double>());
+    const Eigen::Quaterniond q(j["q"][0].get<double>(), j["q"][1].get<double>(), j["q"][2].get<double>(),
+                               j["q"][3].get<double>());
     EXPECT_LT(test::angleBetween(read.back().r, q.toRotationMatrix()), 1e-12);
     EXPECT_EQ(j["t"].get<double>(), path.t[j["index"].get<std::size_t>()]);
   }
@@ -251,7 +256,8 @@ TEST(PoseWriters, PlyDrawsEachFrameAsThreeColouredSegmentsAndThePath) {
       EXPECT_EQ(colour.count(std::make_pair(4 * i, 4 * i + 4)), 1u) << "path segment " << i;
     }
     const Eigen::Vector3d p = v[4 * i];
-    read.push_back({p, fromColumns((v[4 * i + 1] - p) / length, (v[4 * i + 2] - p) / length, (v[4 * i + 3] - p) / length)});
+    read.push_back({p, fromColumns((v[4 * i + 1] - p) / length, (v[4 * i + 2] - p) / length,
+                                   (v[4 * i + 3] - p) / length)});
   }
   expectSame(read, positions(path), rotations(path), 1.0, 1e-9);
 }
@@ -368,8 +374,9 @@ TEST(PoseWriters, UrScriptRoundTripsThroughRotationVectorsAtPi) {
     EXPECT_EQ(x[7], 0.25);  // m/s
     const Eigen::Vector3d r(x[3], x[4], x[5]);
     vectors.push_back(r);
-    const Eigen::Matrix3d rotation =
-        r.norm() == 0.0 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
+    const Eigen::Matrix3d rotation = r.norm() == 0.0
+                                         ? Eigen::Matrix3d::Identity()
+                                         : Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
     read.push_back({{x[0], x[1], x[2]}, rotation});
   }
   expectSame(read, positions(path), rotations(path), 1000.0);
@@ -413,8 +420,8 @@ TEST(PoseWriters, RejectsOptionsTheFormatWouldIgnore) {
 }
 
 TEST(PoseWriters, EmptyPathsGiveValidEmptyFiles) {
-  for (const PoseFormat f : {PoseFormat::kCsv, PoseFormat::kJson, PoseFormat::kPcd, PoseFormat::kPly, PoseFormat::kKrl,
-                             PoseFormat::kRapid, PoseFormat::kUrScript}) {
+  for (const PoseFormat f : {PoseFormat::kCsv, PoseFormat::kJson, PoseFormat::kPcd, PoseFormat::kPly,
+                             PoseFormat::kKrl, PoseFormat::kRapid, PoseFormat::kUrScript}) {
     ExportConfig config;
     config.format = f;
     EXPECT_NO_THROW(write(ToolPath{}, config)) << toString(f);

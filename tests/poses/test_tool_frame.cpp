@@ -15,7 +15,8 @@ TEST(ToolFrame, InwardIsAHalfTurnAboutKAndTheOffsetRunsAlongB) {
     pose.world_T_tool.translation() = Eigen::Vector3d(10, -20, 30);
     pose.s = 4.5;
     const Pose tool = toToolFrame(pose, {ToolZ::kInward, 2.5});
-    const Eigen::Matrix3d expected = f.rotation * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d expected =
+        f.rotation * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
     EXPECT_LT((tool.world_T_tool.linear() - expected).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_NEAR(tool.world_T_tool.linear().determinant(), 1.0, 1e-12);
     EXPECT_LT((tool.position() - (pose.position() + 2.5 * f.rotation.col(2))).norm(), 1e-13);

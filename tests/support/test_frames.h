@@ -33,11 +33,14 @@ inline std::vector<TestFrame> stressFrames(int random_count = 200) {
       {"A = C = 180", zyx(M_PI, 0.3, M_PI)},
       {"pi about x", Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix()},
       {"pi about -y", Eigen::AngleAxisd(M_PI, -Eigen::Vector3d::UnitY()).toRotationMatrix()},
-      {"pi about (1,-2,3)", Eigen::AngleAxisd(M_PI, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix()},
+      {"pi about (1,-2,3)",
+       Eigen::AngleAxisd(M_PI, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix()},
       {"pi - 1e-9 about (-1,2,-3)",
        Eigen::AngleAxisd(M_PI - 1e-9, Eigen::Vector3d(-1, 2, -3).normalized()).toRotationMatrix()},
-      {"pi - 1e-9 about (0,0,-1)", Eigen::AngleAxisd(M_PI - 1e-9, -Eigen::Vector3d::UnitZ()).toRotationMatrix()},
-      {"1e-9 rad about (2,1,0)", Eigen::AngleAxisd(1e-9, Eigen::Vector3d(2, 1, 0).normalized()).toRotationMatrix()},
+      {"pi - 1e-9 about (0,0,-1)",
+       Eigen::AngleAxisd(M_PI - 1e-9, -Eigen::Vector3d::UnitZ()).toRotationMatrix()},
+      {"1e-9 rad about (2,1,0)",
+       Eigen::AngleAxisd(1e-9, Eigen::Vector3d(2, 1, 0).normalized()).toRotationMatrix()},
   };
   std::mt19937 rng(11);
   std::normal_distribution<double> gauss;

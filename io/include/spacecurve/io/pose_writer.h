@@ -32,11 +32,11 @@ bool isRobotProgram(PoseFormat format);
 struct ExportConfig {
   PoseFormat format = PoseFormat::kCsv;
   poses::LengthUnit units = poses::LengthUnit::kMillimetre;  ///< of the input
-  poses::ToolFrameConfig tool;  ///< robot programs only
-  double speed = 0.0;           ///< units per second; 0: not given (programs keep the controller's speed)
-  double accel = 0.0;           ///< units per second squared; 0: not given
+  poses::ToolFrameConfig tool;                               ///< robot programs only
+  double speed = 0.0;  ///< units per second; 0: not given (programs keep the controller's speed)
+  double accel = 0.0;  ///< units per second squared; 0: not given
   std::string program_name = "spacecurve_path";  ///< KRL DEF, RAPID MODULE, URScript def
-  double frame_length = 0.0;    ///< PLY: length of the k, m, b segments; 0: 3% of the path's bounding box
+  double frame_length = 0.0;  ///< PLY: length of the k, m, b segments; 0: 3% of the path's bounding box
 
   /// \throws ConfigError for options the format would ignore (the tool frame on data formats, a speed on
   /// PCD or PLY) and for values out of range.

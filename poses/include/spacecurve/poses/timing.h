@@ -19,12 +19,12 @@ struct TimingConfig {
 
 /// \brief The times and the profile they follow.
 struct TimingResult {
-  std::vector<double> t;      ///< seconds, t[0] = 0, one per arc-length value
-  double length = 0.0;        ///< s.back() - s.front()
-  double duration = 0.0;      ///< t.back()
-  double peak_speed = 0.0;    ///< the speed, or less on a triangular profile
-  double ramp_length = 0.0;   ///< distance of the speed-up (and of the slow-down); 0 without accel
-  bool triangular = false;    ///< the path is too short to reach the speed
+  std::vector<double> t;     ///< seconds, t[0] = 0, one per arc-length value
+  double length = 0.0;       ///< s.back() - s.front()
+  double duration = 0.0;     ///< t.back()
+  double peak_speed = 0.0;   ///< the speed, or less on a triangular profile
+  double ramp_length = 0.0;  ///< distance of the speed-up (and of the slow-down); 0 without accel
+  bool triangular = false;   ///< the path is too short to reach the speed
 };
 
 /// \brief Times at arc lengths `s` (non-decreasing) under the profile: with acceleration A and speed V the
