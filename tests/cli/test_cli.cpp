@@ -216,7 +216,7 @@ TEST_F(Cli, ExportsARobotProgramChosenByTheExtension) {
   ASSERT_EQ(ur.exit_code, 0) << ur.err;
   const std::string script = readFile(dir_ / "prog.txt");
   EXPECT_EQ(script.rfind("def prog():\n", 0), 0u);
-  EXPECT_NE(script.find("a=1.2, v=0.100000)"), std::string::npos);
+  EXPECT_NE(script.find("a=1.2, v=0.100000, r=0.0001000)"), std::string::npos);
 }
 
 TEST_F(Cli, SpeedAddsATimeColumnAndApproachRowsKeepTheContract) {

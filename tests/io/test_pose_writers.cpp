@@ -362,14 +362,16 @@ TEST(PoseWriters, UrScriptRoundTripsThroughRotationVectorsAtPi) {
   config.accel = 1500;
   const std::string text = write(path, config);
   static const std::regex move(
-      R"(^  movel\(p\[(\S+), (\S+), (\S+), (\S+), (\S+), (\S+)\], a=(\S+), v=(\S+)\)  # .*$)");
+      R"(^  movel\(p\[(\S+), (\S+), (\S+), (\S+), (\S+), (\S+)\], a=(\S+), v=(\S+), r=(\S+)\)  # .*$)");
   std::vector<ReadPose> read;
   std::vector<Eigen::Vector3d> vectors;
+  std::vector<double> blend;
   for (const std::string& line : lines(text)) {
     std::smatch m;
     if (!std::regex_match(line, m, move)) continue;
-    double x[8];
-    for (int i = 0; i < 8; ++i) x[i] = std::stod(m[i + 1]);
+    double x[9];
+    for (int i = 0; i < 9; ++i) x[i] = std::stod(m[i + 1]);
+    blend.push_back(x[8]);
     EXPECT_EQ(x[6], 1.5);   // m/s^2
     EXPECT_EQ(x[7], 0.25);  // m/s
     const Eigen::Vector3d r(x[3], x[4], x[5]);
@@ -381,6 +383,14 @@ TEST(PoseWriters, UrScriptRoundTripsThroughRotationVectorsAtPi) {
   }
   expectSame(read, positions(path), rotations(path), 1000.0);
   EXPECT_EQ(text.rfind("def spacecurve_path():\n", 0), 0u);
+  // Blends: none at the ends, at most 0.1 mm, and neighbouring blends never overlap (UR's rule).
+  EXPECT_EQ(blend.front(), 0.0);
+  EXPECT_EQ(blend.back(), 0.0);
+  for (std::size_t i = 0; i + 1 < blend.size(); ++i) {
+    EXPECT_LE(blend[i], 1e-4);
+    EXPECT_LE(blend[i] + blend[i + 1], (read[i + 1].p - read[i].p).norm()) << i;
+  }
+  EXPECT_EQ(*std::max_element(blend.begin(), blend.end()), 1e-4);
   // The angle is in [0, pi]; at pi the largest component is positive (poses 8-10 turn by pi exactly).
   for (const Eigen::Vector3d& r : vectors) EXPECT_LE(r.norm(), M_PI + 1e-9);
   for (std::size_t i = 8; i <= 10; ++i) {
