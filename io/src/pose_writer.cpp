@@ -9,6 +9,7 @@
 
 #include "pose_writers.h"
 #include "spacecurve/common/error.h"
+#include "spacecurve/io/atomic_file.h"
 
 namespace spacecurve::io {
 
@@ -101,6 +102,13 @@ void writePoses(std::ostream& out, const poses::ToolPath& path, const ExportConf
     case PoseFormat::kUrScript:
       return detail::writeUrScript(out, path, config);
   }
+}
+
+void writePoses(const std::string& file, const poses::ToolPath& path, const ExportConfig& config) {
+  config.validate();
+  AtomicFile out(file);
+  writePoses(out.stream(), path, config);
+  out.commit();
 }
 
 std::string programNameFromPath(const std::string& path) {

@@ -4,6 +4,7 @@
 // frames at the Euler singularity and rotation vectors at pi.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -427,6 +428,25 @@ TEST(PoseWriters, RejectsOptionsTheFormatWouldIgnore) {
   config = {};
   path.kinds.pop_back();
   EXPECT_THROW(write(path, config), DataError);
+}
+
+TEST(PoseWriters, WritesFilesWholeOrNotAtAll) {
+  const std::string dir = ::testing::TempDir() + "/spacecurve_pose_writer_files";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ToolPath path = stressPath();
+  ExportConfig config;
+  config.format = PoseFormat::kRapid;
+  writePoses(dir + "/a.mod", path, config);
+  std::ifstream in(dir + "/a.mod");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), write(path, config));
+  path.t.pop_back();  // inconsistent: nothing may appear
+  EXPECT_THROW(writePoses(dir + "/b.mod", path, config), DataError);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()),
+            1);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(PoseWriters, EmptyPathsGiveValidEmptyFiles) {

@@ -46,6 +46,11 @@ struct ExportConfig {
 /// \brief Writes `path` to `out` in `config.format`. Empty paths give a valid, empty file.
 void writePoses(std::ostream& out, const poses::ToolPath& path, const ExportConfig& config);
 
+/// \brief Writes `path` to the file `file` through an AtomicFile: it appears whole or not at all. The format
+/// and program name are taken from `config` as given (see choosePoseFormat and programNameFromPath).
+/// \throws ConfigError, DataError as above; OutputError when the file cannot be written.
+void writePoses(const std::string& file, const poses::ToolPath& path, const ExportConfig& config);
+
 /// A program name for the file `path`: its stem with characters other than letters, digits and `_` turned
 /// into `_`, prefixed with `p` when it does not start with a letter, cut to 24 characters (KRL's limit).
 std::string programNameFromPath(const std::string& path);
