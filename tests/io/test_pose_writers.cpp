@@ -2,8 +2,9 @@
 // format's conventions itself (Euler Z-Y'-X'' and rotation vectors through Eigen::AngleAxis products,
 // RAPID's w-first quaternions, PLY's frame tips): every pose comes back to 1e-6 mm and 1e-6 rad, including
 // frames at the Euler singularity and rotation vectors at pi.
-#include <cmath>
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -11,9 +12,9 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
+#include <nlohmann/json.hpp>
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/pose_csv.h"
@@ -96,7 +97,8 @@ void expectSame(const std::vector<ReadPose>& read, const std::vector<Eigen::Vect
 
 std::vector<Eigen::Vector3d> positions(const ToolPath& path, double offset = 0.0) {
   std::vector<Eigen::Vector3d> out;
-  for (const Pose& pose : path.poses) out.push_back(pose.world_T_tool.translation() + offset * pose.world_T_tool.linear().col(2));
+  for (const Pose& pose : path.poses)
+    out.push_back(pose.world_T_tool.translation() + offset * pose.world_T_tool.linear().col(2));
   return out;
 }
 
@@ -104,8 +106,9 @@ std::vector<Eigen::Vector3d> positions(const ToolPath& path, double offset = 0.0
 std::vector<Eigen::Matrix3d> rotations(const ToolPath& path, bool inward = false) {
   std::vector<Eigen::Matrix3d> out;
   const Eigen::Matrix3d flip = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  for (const Pose& pose : path.poses) out.push_back(inward ? Eigen::Matrix3d(pose.world_T_tool.linear() * flip)
-                                                           : Eigen::Matrix3d(pose.world_T_tool.linear()));
+  for (const Pose& pose : path.poses)
+    out.push_back(inward ? Eigen::Matrix3d(pose.world_T_tool.linear() * flip)
+                         : Eigen::Matrix3d(pose.world_T_tool.linear()));
   return out;
 }
 
@@ -161,9 +164,12 @@ TEST(PoseWriters, JsonRoundTrips) {
   EXPECT_EQ(doc["speed"].get<double>(), 25.0);
   std::vector<ReadPose> read;
   for (const auto& j : doc["poses"]) {
-    auto v = [&](const char* key) { return Eigen::Vector3d(j[key][0].get<double>(), j[key][1].get<double>(), j[key][2].get<double>()); };
+    auto v = [&](const char* key) {
+      return Eigen::Vector3d(j[key][0].get<double>(), j[key][1].get<double>(), j[key][2].get<double>());
+    };
     read.push_back({v("p"), fromColumns(v("k"), v("m"), v("b"))});
-    const Eigen::Quaterniond q(j["q"][0].get<double>(), j["q"][1].get<double>(), j["q"][2].get<double>(), j["q"][3].get<double>());
+    const Eigen::Quaterniond q(j["q"][0].get<double>(), j["q"][1].get<double>(), j["q"][2].get<double>(),
+                               j["q"][3].get<double>());
     EXPECT_LT(test::angleBetween(read.back().r, q.toRotationMatrix()), 1e-12);
     EXPECT_EQ(j["t"].get<double>(), path.t[j["index"].get<std::size_t>()]);
   }
@@ -251,7 +257,8 @@ TEST(PoseWriters, PlyDrawsEachFrameAsThreeColouredSegmentsAndThePath) {
       EXPECT_EQ(colour.count(std::make_pair(4 * i, 4 * i + 4)), 1u) << "path segment " << i;
     }
     const Eigen::Vector3d p = v[4 * i];
-    read.push_back({p, fromColumns((v[4 * i + 1] - p) / length, (v[4 * i + 2] - p) / length, (v[4 * i + 3] - p) / length)});
+    read.push_back({p, fromColumns((v[4 * i + 1] - p) / length, (v[4 * i + 2] - p) / length,
+                                   (v[4 * i + 3] - p) / length)});
   }
   expectSame(read, positions(path), rotations(path), 1.0, 1e-9);
 }
@@ -356,24 +363,35 @@ TEST(PoseWriters, UrScriptRoundTripsThroughRotationVectorsAtPi) {
   config.accel = 1500;
   const std::string text = write(path, config);
   static const std::regex move(
-      R"(^  movel\(p\[(\S+), (\S+), (\S+), (\S+), (\S+), (\S+)\], a=(\S+), v=(\S+)\)  # .*$)");
+      R"(^  movel\(p\[(\S+), (\S+), (\S+), (\S+), (\S+), (\S+)\], a=(\S+), v=(\S+), r=(\S+)\)  # .*$)");
   std::vector<ReadPose> read;
   std::vector<Eigen::Vector3d> vectors;
+  std::vector<double> blend;
   for (const std::string& line : lines(text)) {
     std::smatch m;
     if (!std::regex_match(line, m, move)) continue;
-    double x[8];
-    for (int i = 0; i < 8; ++i) x[i] = std::stod(m[i + 1]);
+    double x[9];
+    for (int i = 0; i < 9; ++i) x[i] = std::stod(m[i + 1]);
+    blend.push_back(x[8]);
     EXPECT_EQ(x[6], 1.5);   // m/s^2
     EXPECT_EQ(x[7], 0.25);  // m/s
     const Eigen::Vector3d r(x[3], x[4], x[5]);
     vectors.push_back(r);
-    const Eigen::Matrix3d rotation =
-        r.norm() == 0.0 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
+    const Eigen::Matrix3d rotation = r.norm() == 0.0
+                                         ? Eigen::Matrix3d::Identity()
+                                         : Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix();
     read.push_back({{x[0], x[1], x[2]}, rotation});
   }
   expectSame(read, positions(path), rotations(path), 1000.0);
   EXPECT_EQ(text.rfind("def spacecurve_path():\n", 0), 0u);
+  // Blends: none at the ends, at most 0.1 mm, and neighbouring blends never overlap (UR's rule).
+  EXPECT_EQ(blend.front(), 0.0);
+  EXPECT_EQ(blend.back(), 0.0);
+  for (std::size_t i = 0; i + 1 < blend.size(); ++i) {
+    EXPECT_LE(blend[i], 1e-4);
+    EXPECT_LE(blend[i] + blend[i + 1], (read[i + 1].p - read[i].p).norm()) << i;
+  }
+  EXPECT_EQ(*std::max_element(blend.begin(), blend.end()), 1e-4);
   // The angle is in [0, pi]; at pi the largest component is positive (poses 8-10 turn by pi exactly).
   for (const Eigen::Vector3d& r : vectors) EXPECT_LE(r.norm(), M_PI + 1e-9);
   for (std::size_t i = 8; i <= 10; ++i) {
@@ -412,9 +430,28 @@ TEST(PoseWriters, RejectsOptionsTheFormatWouldIgnore) {
   EXPECT_THROW(write(path, config), DataError);
 }
 
+TEST(PoseWriters, WritesFilesWholeOrNotAtAll) {
+  const std::string dir = ::testing::TempDir() + "/spacecurve_pose_writer_files";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ToolPath path = stressPath();
+  ExportConfig config;
+  config.format = PoseFormat::kRapid;
+  writePoses(dir + "/a.mod", path, config);
+  std::ifstream in(dir + "/a.mod");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), write(path, config));
+  path.t.pop_back();  // inconsistent: nothing may appear
+  EXPECT_THROW(writePoses(dir + "/b.mod", path, config), DataError);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()),
+            1);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(PoseWriters, EmptyPathsGiveValidEmptyFiles) {
-  for (const PoseFormat f : {PoseFormat::kCsv, PoseFormat::kJson, PoseFormat::kPcd, PoseFormat::kPly, PoseFormat::kKrl,
-                             PoseFormat::kRapid, PoseFormat::kUrScript}) {
+  for (const PoseFormat f : {PoseFormat::kCsv, PoseFormat::kJson, PoseFormat::kPcd, PoseFormat::kPly,
+                             PoseFormat::kKrl, PoseFormat::kRapid, PoseFormat::kUrScript}) {
     ExportConfig config;
     config.format = f;
     EXPECT_NO_THROW(write(ToolPath{}, config)) << toString(f);

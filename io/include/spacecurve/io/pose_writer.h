@@ -32,11 +32,11 @@ bool isRobotProgram(PoseFormat format);
 struct ExportConfig {
   PoseFormat format = PoseFormat::kCsv;
   poses::LengthUnit units = poses::LengthUnit::kMillimetre;  ///< of the input
-  poses::ToolFrameConfig tool;  ///< robot programs only
-  double speed = 0.0;           ///< units per second; 0: not given (programs keep the controller's speed)
-  double accel = 0.0;           ///< units per second squared; 0: not given
+  poses::ToolFrameConfig tool;                               ///< robot programs only
+  double speed = 0.0;  ///< units per second; 0: not given (programs keep the controller's speed)
+  double accel = 0.0;  ///< units per second squared; 0: not given
   std::string program_name = "spacecurve_path";  ///< KRL DEF, RAPID MODULE, URScript def
-  double frame_length = 0.0;    ///< PLY: length of the k, m, b segments; 0: 3% of the path's bounding box
+  double frame_length = 0.0;  ///< PLY: length of the k, m, b segments; 0: 3% of the path's bounding box
 
   /// \throws ConfigError for options the format would ignore (the tool frame on data formats, a speed on
   /// PCD or PLY) and for values out of range.
@@ -45,6 +45,11 @@ struct ExportConfig {
 
 /// \brief Writes `path` to `out` in `config.format`. Empty paths give a valid, empty file.
 void writePoses(std::ostream& out, const poses::ToolPath& path, const ExportConfig& config);
+
+/// \brief Writes `path` to the file `file` through an AtomicFile: it appears whole or not at all. The format
+/// and program name are taken from `config` as given (see choosePoseFormat and programNameFromPath).
+/// \throws ConfigError, DataError as above; OutputError when the file cannot be written.
+void writePoses(const std::string& file, const poses::ToolPath& path, const ExportConfig& config);
 
 /// A program name for the file `path`: its stem with characters other than letters, digits and `_` turned
 /// into `_`, prefixed with `p` when it does not start with a letter, cut to 24 characters (KRL's limit).
