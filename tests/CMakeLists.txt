@@ -54,3 +54,6 @@ spacecurve_test(test_cli
 add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+# test_octree_file writes .ot files of other tree types through OctoMap itself.
+target_include_directories(test_io SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(test_io PRIVATE ${OCTOMAP_LIBRARIES})

@@ -128,9 +128,13 @@ void writeOctreeBinary(const poses::OccupancyOctree& octree, std::ostream& out) 
 poses::OccupancyOctree readScene(const std::string& path, double resolution, const ReadOptions& options) {
   if (isOctreeFile(path)) return readOctree(path);
   const PointSet points = readPoints(path, options);
-  poses::OccupancyOctree tree = poses::OccupancyOctree::fromPoints(points.points, resolution);
-  tree.setSource(path, points.points.size());
-  return tree;
+  try {
+    poses::OccupancyOctree tree = poses::OccupancyOctree::fromPoints(points.points, resolution);
+    tree.setSource(path, points.points.size());
+    return tree;
+  } catch (const DataError& e) {
+    throw DataError(path + ": " + e.what());
+  }
 }
 
 }  // namespace spacecurve::io

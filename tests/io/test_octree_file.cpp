@@ -7,6 +7,8 @@
 #include <array>
 
 #include <gtest/gtest.h>
+#include <octomap/ColorOcTree.h>
+#include <octomap/OcTree.h>
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/octree_file.h"
@@ -78,6 +80,42 @@ TEST_F(OctreeFile, SceneFromPointFile) {
   ASSERT_EQ(cells.size(), 2u);  // two points share the cell [0, 1)^3
   EXPECT_EQ(cells[0], (std::array<double, 3>{0.5, 0.5, 0.5}));
   EXPECT_EQ(cells[1], (std::array<double, 3>{3.5, 0.5, 0.5}));
+}
+
+TEST_F(OctreeFile, FullOtFileAndOtherTreeTypes) {
+  octomap::OcTree tree(0.25);
+  tree.updateNode(octomap::point3d(1.1f, 2.1f, 3.1f), true);   // one hit: probability 0.7, occupied
+  tree.updateNode(octomap::point3d(-1.1f, 0.1f, 0.1f), false);  // one miss: free, not a cell of the scene
+  ASSERT_TRUE(tree.write(path("scene.ot")));
+  const poses::OccupancyOctree read = readScene(path("scene.ot"), 99.0);  // the file's resolution wins
+  EXPECT_EQ(read.resolution(), 0.25);
+  const auto cells = sorted(read.occupiedCellCentres());
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_NEAR(cells[0][0], 1.125, 1e-6);  // the centre of the 0.25 cell [1.0, 1.25)
+  EXPECT_NEAR(cells[0][1], 2.125, 1e-6);
+  EXPECT_NEAR(cells[0][2], 3.125, 1e-6);
+
+  octomap::ColorOcTree color(0.25);
+  color.updateNode(octomap::point3d(1, 2, 3), true);
+  ASSERT_TRUE(color.write(path("color.ot")));
+  try {
+    readOctree(path("color.ot"));
+    ADD_FAILURE() << "a ColorOcTree was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds an octree of type ColorOcTree; expected OcTree"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(OctreeFile, PointsOutsideTheOctreeAreADataErrorNamingTheFile) {
+  write("far.xyz", "0 0 0\n1e9 0 0\n2 2 2\n");
+  try {
+    readScene(path("far.xyz"), 1.0);
+    ADD_FAILURE() << "read";
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(path("far.xyz") + ": scene point 1 ", 0), 0u) << what;
+  }
 }
 
 void expectInputError(const std::string& file, const std::string& needle) {
