@@ -47,7 +47,8 @@ spacecurve_test(test_planner
   planner/test_seed_table1.cpp
   planner/test_robust_method.cpp
   planner/test_general_curves.cpp
-  planner/test_surface_method.cpp)
+  planner/test_surface_method.cpp
+  planner/test_clearance_stage.cpp)
 spacecurve_test(test_cli
   cli/test_cli.cpp
   cli/test_clearance_cli.cpp)
