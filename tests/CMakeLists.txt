@@ -54,7 +54,8 @@ spacecurve_test(test_planner
   planner/test_seed_table1.cpp
   planner/test_robust_method.cpp
   planner/test_general_curves.cpp
-  planner/test_surface_method.cpp)
+  planner/test_surface_method.cpp
+  planner/test_clearance_stage.cpp)
 spacecurve_test(test_cli
   cli/test_cli.cpp
   cli/test_cli_convert.cpp
@@ -88,3 +89,6 @@ target_compile_definitions(test_render_png PRIVATE
 spacecurve_warnings(test_render_png)
 add_dependencies(test_render_png spacecurve_cli spacecurve_render_cli)
 gtest_discover_tests(test_render_png DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "DISPLAY=")
+# test_octree_file writes .ot files of other tree types through OctoMap itself.
+target_include_directories(test_io SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(test_io PRIVATE ${OCTOMAP_LIBRARIES})
