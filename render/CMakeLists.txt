@@ -1,7 +1,7 @@
 # spacecurve_render: the only VTK code (off-screen rendering of a planned path to a PNG). The core library
 # and the `spacecurve` program stay free of VTK's rendering libraries; `spacecurve-render` links this.
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel RenderingCore
-             RenderingOpenGL2 IOImage)
+             RenderingOpenGL2 RenderingFreeType IOImage)
 find_package(X11 REQUIRED)
 add_library(spacecurve_render src/path_renderer.cpp src/x_display.cpp)
 add_library(spacecurve::render ALIAS spacecurve_render)

@@ -17,20 +17,24 @@ void addRenderOptions(CLI::App* cmd, RenderOptions& o, CLI::Option* needs) {
                                                          "0 = automatic, at most 60 frames")
           ->check(CLI::NonNegativeNumber)->capture_default_str(),
       cmd->add_option("--frame-length", c.frame_length, "Length of the drawn k, m, b segments (input units); 0 = automatic")
-          ->check(CLI::NonNegativeNumber)->capture_default_str()};
+          ->check(CLI::NonNegativeNumber)->capture_default_str(),
+      cmd->add_flag("--no-legend", o.no_legend, "No key of the colours in the top left corner")};
   if (needs != nullptr)
     for (CLI::Option* option : added) option->needs(needs);
 }
 
 void finishRenderOptions(RenderOptions& o) {
+  o.config.legend = !o.no_legend;
   o.config.view = render::parseView(o.view);
   o.config.validate();
 }
 
 std::vector<std::string> renderArguments(const RenderOptions& o) {
-  return {"--width=" + std::to_string(o.config.width), "--height=" + std::to_string(o.config.height),
+  std::vector<std::string> args = {"--width=" + std::to_string(o.config.width), "--height=" + std::to_string(o.config.height),
           "--view=" + o.view, "--frames-every=" + std::to_string(o.config.frames_every),
           "--frame-length=" + io::formatNumber(o.config.frame_length)};
+  if (o.no_legend) args.emplace_back("--no-legend");
+  return args;
 }
 
 void addRenderCommandOptions(CLI::App* cmd, RenderCommandOptions& o) {

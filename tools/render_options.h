@@ -13,6 +13,7 @@ namespace spacecurve::tools {
 
 struct RenderOptions {
   std::string view = "iso";
+  bool no_legend = false;
   render::RenderConfig config;
 };
 

@@ -19,6 +19,8 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -106,6 +108,33 @@ vtkNew<vtkActor> targetsActor(const PathScene& scene, int width, int height) {
   return actor;
 }
 
+// The key, top left: one line per colour.
+void addLegend(vtkRenderer* renderer, const PathScene& scene, int height) {
+  const int size = std::clamp(height / 40, 8, 64);
+  struct Entry {
+    std::string text;
+    Rgb colour;
+  };
+  const Entry entries[] = {{"spline (" + std::to_string(scene.path.size()) + " poses)", kCurveColour},
+                           {"input points (" + std::to_string(scene.targets.size()) + ")", kTargetColour},
+                           {"k  tangent", kTangentColour},
+                           {"m = b x k", kBinormalColour},
+                           {"b  normal, out of the material", kNormalColour}};
+  int line = 0;
+  for (const auto& entry : entries) {
+    if (entry.colour.r == kTargetColour.r && scene.targets.empty()) continue;
+    vtkNew<vtkTextActor> text;
+    text->SetInput(entry.text.c_str());
+    text->GetTextProperty()->SetFontSize(size);
+    text->GetTextProperty()->SetColor(entry.colour.r / 255.0, entry.colour.g / 255.0, entry.colour.b / 255.0);
+    text->GetTextProperty()->SetJustificationToLeft();
+    text->GetTextProperty()->SetVerticalJustificationToTop();
+    text->SetDisplayPosition(size / 2, height - size / 2 - line * (size * 5 / 4));
+    renderer->AddActor2D(text);
+    ++line;
+  }
+}
+
 // Parallel projection along the view direction, fitted to every drawn point with a 6 % margin.
 void placeCamera(vtkRenderer* renderer, const PathScene& scene, const RenderConfig& config) {
   const Eigen::Vector3d eye = config.view.towardsCamera();
@@ -151,6 +180,7 @@ RgbImage renderPath(const PathScene& scene, const RenderConfig& config) {
   if (!scene.frames.empty()) renderer->AddActor(frames);
   if (!scene.targets.empty()) renderer->AddActor(targets);
   placeCamera(renderer, scene, config);
+  if (config.legend) addLegend(renderer, scene, config.height);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);

@@ -139,8 +139,9 @@ TEST_F(RenderPng, FramesEveryThinsTheFrames) {
 
 TEST_F(RenderPng, ViewChangesTheImage) {
   const Image iso = render("iso.png", "--width 400 --height 400");
-  const Image top = render("top.png", "--width 400 --height 400 --view z");
+  const Image top = render("top.png", "--width 400 --height 400 --view z --no-legend");
   const Image same = render("same.png", "--width 400 --height 400 --view 45,30");
+  const Image bare = render("bare.png", "--width 400 --height 400 --no-legend");
   std::size_t differ = 0, differ_same = 0;
   for (int y = 0; y < 400; ++y)
     for (int x = 0; x < 400; ++x) {
@@ -149,6 +150,15 @@ TEST_F(RenderPng, ViewChangesTheImage) {
     }
   EXPECT_GT(differ, 400U * 400U / 50U) << "more than 2 % of the pixels change";
   EXPECT_EQ(differ_same, 0U) << "iso is azimuth 45, elevation 30";
+  // The key is text in the top left corner: there, and only there, --no-legend changes the picture.
+  std::size_t key = 0;
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x)
+      if (distance(iso.at(x, y), bare.at(x, y)) > 30.0) {
+        ++key;
+        EXPECT_TRUE(x < 200 && y < 100) << x << "," << y;
+      }
+  EXPECT_GT(key, 100U);
   // From above, Table 1 is a ring: its middle is empty, and the drawing fills the square picture to the
   // 6 % margin of the camera fit (the frames stick out radially on every side).
   int x0 = 400, x1 = -1, y0 = 400, y1 = -1;

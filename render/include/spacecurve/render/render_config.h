@@ -44,6 +44,7 @@ struct RenderConfig {
   ViewDirection view;
   std::size_t frames_every = 0;  ///< a frame at every N-th pose; 0 = automatic (at most kAutoFrames frames)
   double frame_length = 0.0;     ///< length of the k, m, b segments in input units; 0 = automatic
+  bool legend = true;            ///< a key of the colours in the top left corner
 
   static constexpr int kMinSize = 16;
   static constexpr int kMaxSize = 8192;
