@@ -51,8 +51,10 @@ spacecurve_test(test_cli
 add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)
 spacecurve_test(test_common
-  common/test_progress_bar.cpp)
+  common/test_progress_bar.cpp
+  common/test_progress_cli.cpp)
 target_link_libraries(test_common PRIVATE util)  # openpty
+add_dependencies(test_common spacecurve_cli)
 spacecurve_test(test_render
   render/test_render_config.cpp
   render/test_path_scene.cpp

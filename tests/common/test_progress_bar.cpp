@@ -2,7 +2,9 @@
 #include <pty.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -17,7 +19,7 @@ constexpr const char* kErase = "\r\033[K";
 struct FakeBar {
   std::ostringstream out;
   double now = 0.0;
-  ProgressBar bar{out, true, ProgressBar::Config{1.0, 0.1, 10}, [this] { return now; }};
+  ProgressBar bar{out, true, ProgressBar::Config{1.0, 0.1, 10, false}, [this] { return now; }};
   int draws() const {
     int n = 0;
     for (std::size_t at = out.str().find(kErase); at != std::string::npos; at = out.str().find(kErase, at + 1)) ++n;
@@ -96,6 +98,36 @@ TEST(ProgressBar, HookReachesTheBar) {
   const spacecurve::ProgressHook empty;
   EXPECT_FALSE(static_cast<bool>(empty));
   empty("stage", 1, 2);  // no listener: nothing happens
+}
+
+TEST(ProgressBar, TickShowsTheElapsedTimeOfAStageThatReportedOnce) {
+  FakeBar f;
+  f.bar.update("fitting the cylinder", 1, 5);  // a stage that only reports its start
+  f.now = 0.5;
+  f.bar.tick();
+  EXPECT_EQ(f.out.str(), "");
+  f.now = 2.5;
+  f.bar.tick();
+  EXPECT_NE(f.out.str().find("fitting the cylinder [##........]  20%  2.5 s"), std::string::npos);
+  f.bar.finish();
+  const std::string after_finish = f.out.str();
+  f.now = 10.0;
+  f.bar.update("later", 1, 2);
+  f.bar.tick();
+  EXPECT_EQ(f.out.str(), after_finish) << "nothing is drawn after finish()";
+}
+
+TEST(ProgressBar, TickerThreadRedrawsWithoutUpdates) {
+  std::ostringstream out;
+  {
+    ProgressBar bar(out, true, ProgressBar::Config{0.02, 0.01, 10, true},
+                    [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); });
+    bar.update("waiting", 0, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    bar.finish();  // joins the thread; the stream is ours again
+  }
+  EXPECT_NE(out.str().find("waiting  0  0."), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().substr(out.str().size() - 4), kErase);
 }
 
 TEST(ProgressBar, DisabledDrawsNothing) {
