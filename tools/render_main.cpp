@@ -7,8 +7,11 @@
 #include <fmt/format.h>
 #include <pcl/console/print.h>
 
+#include <unistd.h>
+
 #include "render_options.h"
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/progress_bar.h"
 #include "spacecurve/io/point_reader.h"
 #include "spacecurve/io/pose_csv_reader.h"
 #include "spacecurve/planner/planner.h"
@@ -19,8 +22,10 @@ namespace {
 using namespace spacecurve;
 
 void draw(const tools::RenderCommandOptions& o) {
+  ProgressBar bar(std::cerr, progressWanted(o.quiet, STDERR_FILENO));
   io::ReadOptions read_options;
   read_options.columns = tools::splitCommas(o.columns);
+  read_options.progress = bar.hook();
   const io::PointSet input = io::readPoints(o.input, read_options);
   io::PoseTable table;
   if (!o.poses.empty()) {
@@ -28,12 +33,15 @@ void draw(const tools::RenderCommandOptions& o) {
   } else {
     planner::PlannerConfig config;
     config.method = planner::parseMethod(o.method);
+    config.progress = bar.hook();
     planner::PlanResult result = planner::plan(input, config);
     table.poses = std::move(result.poses);
     table.closed = result.report.closed;
   }
   const render::PathScene scene = render::buildPathScene(input.points, table.poses, table.closed, o.render.config);
+  bar.update("drawing the picture", 0, 0);
   render::renderPathPng(scene, o.render.config, o.output);
+  bar.finish();
   if (!o.quiet)
     std::cerr << fmt::format("spacecurve render: {} points, {} poses ({}), {} frames of length {:.4g} -> {} ({}x{}, view {})\n",
                              scene.targets.size(), scene.path.size(), scene.closed ? "closed" : "open",

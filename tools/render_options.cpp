@@ -1,5 +1,6 @@
 #include "render_options.h"
 
+#include "progress_options.h"
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/pose_csv.h"
@@ -45,7 +46,7 @@ void addRenderCommandOptions(CLI::App* cmd, RenderCommandOptions& o) {
   cmd->add_option("--columns", o.columns, "Text fields of x,y,z: names (nx,ny,nz) or 0-based indices (3,4,5)");
   cmd->add_option("--method", o.method, "Without --poses: robust or paper")
       ->check(CLI::IsMember({"robust", "paper"}))->capture_default_str();
-  cmd->add_flag("-q,--quiet", o.quiet, "No summary line on standard error (errors are still printed)");
+  addQuietFlag(cmd, o.quiet);
   addRenderOptions(cmd, o.render);
 }
 

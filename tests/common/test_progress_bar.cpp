@@ -33,6 +33,7 @@ TEST(ProgressBar, FormatsBarPercentAndSeconds) {
   EXPECT_EQ(ProgressBar::format("spline", 3, 3, 12.34, 6), "spline [######] 100%  12.3 s");
   EXPECT_EQ(ProgressBar::format("spline", 9, 3, 1.0, 4), "spline [####] 100%  1.0 s");  // clamped
   EXPECT_EQ(ProgressBar::format("reading", 65536, 0, 3.0, 4), "reading  65536  3.0 s");    // total unknown
+  EXPECT_EQ(ProgressBar::format("drawing", 0, 0, 3.0, 4), "drawing  3.0 s");               // nothing to count
 }
 
 TEST(ProgressBar, SilentDuringTheFirstSecond) {
@@ -126,7 +127,7 @@ TEST(ProgressBar, TickerThreadRedrawsWithoutUpdates) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     bar.finish();  // joins the thread; the stream is ours again
   }
-  EXPECT_NE(out.str().find("waiting  0  0."), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("waiting  0."), std::string::npos) << out.str();
   EXPECT_EQ(out.str().substr(out.str().size() - 4), kErase);
 }
 
