@@ -8,6 +8,7 @@
 #include <X11/Xlib.h>
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -59,6 +60,7 @@ ScopedDisplay::ScopedDisplay() {
   const std::string fd_text = std::to_string(pipe_fds[1]);
   const pid_t pid = ::fork();
   if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // a renderer that is killed takes its Xvfb along
     ::close(pipe_fds[0]);
     ::fcntl(pipe_fds[1], F_SETFD, 0);  // the write end goes to Xvfb
     const int null_fd = ::open("/dev/null", O_RDWR);
