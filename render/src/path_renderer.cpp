@@ -33,7 +33,12 @@ namespace {
 
 void setColour(vtkProperty* property, Rgb c) { property->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0); }
 
-vtkNew<vtkActor> pathActor(const PathScene& scene) {
+// Lines keep their look at any size: widths are for a 900-pixel picture and grow with it.
+float lineScale(const RenderConfig& config) {
+  return std::max(1.0F, static_cast<float>(std::min(config.width, config.height)) / 900.0F);
+}
+
+vtkNew<vtkActor> pathActor(const PathScene& scene, float scale) {
   vtkNew<vtkPoints> points;
   for (const auto& p : scene.path) points->InsertNextPoint(p.data());
   vtkNew<vtkCellArray> lines;
@@ -49,13 +54,13 @@ vtkNew<vtkActor> pathActor(const PathScene& scene) {
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   setColour(actor->GetProperty(), kCurveColour);
-  actor->GetProperty()->SetLineWidth(3.0F);
+  actor->GetProperty()->SetLineWidth(3.0F * scale);
   actor->GetProperty()->LightingOff();
   return actor;
 }
 
 // One poly data for all frames: three segments per frame, coloured per cell (k red, m green, b blue).
-vtkNew<vtkActor> framesActor(const PathScene& scene) {
+vtkNew<vtkActor> framesActor(const PathScene& scene, float scale) {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkUnsignedCharArray> colours;
@@ -82,7 +87,7 @@ vtkNew<vtkActor> framesActor(const PathScene& scene) {
   mapper->SetColorModeToDirectScalars();
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
-  actor->GetProperty()->SetLineWidth(2.5F);
+  actor->GetProperty()->SetLineWidth(2.5F * scale);
   actor->GetProperty()->LightingOff();
   return actor;
 }
@@ -174,7 +179,7 @@ RgbImage renderPath(const PathScene& scene, const RenderConfig& config) {
   vtkObject::GlobalWarningDisplayOff();  // our errors are one line; VTK's own go nowhere
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(kBackgroundColour.r / 255.0, kBackgroundColour.g / 255.0, kBackgroundColour.b / 255.0);
-  vtkNew<vtkActor> path = pathActor(scene), frames = framesActor(scene);
+  vtkNew<vtkActor> path = pathActor(scene, lineScale(config)), frames = framesActor(scene, lineScale(config));
   vtkNew<vtkActor> targets = targetsActor(scene, config.width, config.height);
   renderer->AddActor(path);
   if (!scene.frames.empty()) renderer->AddActor(frames);
@@ -184,7 +189,9 @@ RgbImage renderPath(const PathScene& scene, const RenderConfig& config) {
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
-  window->SetMultiSamples(8);
+  // 8 samples of anti-aliasing; fewer for huge pictures, whose multisampled buffers would need gigabytes.
+  const double area = static_cast<double>(config.width) * config.height;
+  window->SetMultiSamples(area <= 4.2e6 ? 8 : area <= 1.7e7 ? 4 : 2);
   window->SetSize(config.width, config.height);
   window->AddRenderer(renderer);
   window->Render();
