@@ -1,8 +1,9 @@
-add_executable(spacecurve_cli spacecurve.cpp plan_command.cpp fit_cylinder_command.cpp cylinder_options.cpp
-  render_options.cpp render_command.cpp render_launcher.cpp plan_png.cpp)
+add_executable(spacecurve_cli spacecurve.cpp plan_command.cpp fit_cylinder_command.cpp cylinder_options.cpp)
 set_target_properties(spacecurve_cli PROPERTIES OUTPUT_NAME spacecurve)
 target_link_libraries(spacecurve_cli PRIVATE spacecurve::spacecurve CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 spacecurve_warnings(spacecurve_cli)
+# Pictures (`render`, `plan --png`) and --quiet: option parsing only, no VTK.
+target_sources(spacecurve_cli PRIVATE render_options.cpp render_command.cpp render_launcher.cpp plan_png.cpp)
 
 # The renderer is a program of its own so that `spacecurve` loads no VTK rendering library at start-up;
 # `spacecurve render` and `plan --png` run it from the same folder.
