@@ -62,9 +62,10 @@ struct CliRun {
   std::string err;
 };
 
-CliRun run(const fs::path& dir, const std::string& args) {
+CliRun run(const fs::path& dir, const std::string& args, const std::string& environment = "") {
   const fs::path err = dir.parent_path() / (dir.filename().string() + ".stderr");
-  const std::string command = "cd '" + dir.string() + "' && '" SPACECURVE_CLI "' " + args + " >/dev/null 2>'" + err.string() + "'";
+  const std::string command = "cd '" + dir.string() + "' && " + environment + " '" SPACECURVE_CLI "' " + args +
+                              " >/dev/null 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
   std::ifstream in(err);
   std::stringstream text;
@@ -219,6 +220,18 @@ TEST_F(RenderPng, BadInputOneErrorNothingWritten) {
     EXPECT_EQ(r.err.rfind("spacecurve: error: ", 0), 0U) << c.args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << "\n" << r.err;
     EXPECT_EQ(entries(dir_), before) << c.args;
+  }
+}
+
+TEST_F(RenderPng, NoDisplayAndNoXvfbIsOneClearError) {
+  const std::set<std::string> before = entries(dir_);
+  for (const char* args : {"render table1.tsv -o out.png", "plan table1.tsv -o poses.csv --png out.png"}) {
+    const CliRun r = run(dir_, args, "env DISPLAY= PATH=/nonexistent");
+    EXPECT_EQ(r.exit_code, 5) << args << "\n" << r.err;
+    EXPECT_EQ(r.err, "spacecurve: error: no X display ($DISPLAY is not set) and Xvfb could not be started; expected a "
+                     "display or the package xvfb installed (scripts/install-deps.sh)\n")
+        << args;
+    EXPECT_EQ(entries(dir_), before) << args << ": nothing written, not even the pose CSV";
   }
 }
 
