@@ -73,8 +73,10 @@ add_test(NAME package_consumer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
 spacecurve_test(test_common
-  common/test_progress_bar.cpp)
+  common/test_progress_bar.cpp
+  common/test_progress_cli.cpp)
 target_link_libraries(test_common PRIVATE util)  # openpty
+add_dependencies(test_common spacecurve_cli)
 spacecurve_test(test_render
   render/test_render_config.cpp
   render/test_path_scene.cpp

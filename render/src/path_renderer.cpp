@@ -19,6 +19,8 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -31,7 +33,12 @@ namespace {
 
 void setColour(vtkProperty* property, Rgb c) { property->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0); }
 
-vtkNew<vtkActor> pathActor(const PathScene& scene) {
+// Lines keep their look at any size: widths are for a 900-pixel picture and grow with it.
+float lineScale(const RenderConfig& config) {
+  return std::max(1.0F, static_cast<float>(std::min(config.width, config.height)) / 900.0F);
+}
+
+vtkNew<vtkActor> pathActor(const PathScene& scene, float scale) {
   vtkNew<vtkPoints> points;
   for (const auto& p : scene.path) points->InsertNextPoint(p.data());
   vtkNew<vtkCellArray> lines;
@@ -47,13 +54,13 @@ vtkNew<vtkActor> pathActor(const PathScene& scene) {
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   setColour(actor->GetProperty(), kCurveColour);
-  actor->GetProperty()->SetLineWidth(3.0F);
+  actor->GetProperty()->SetLineWidth(3.0F * scale);
   actor->GetProperty()->LightingOff();
   return actor;
 }
 
 // One poly data for all frames: three segments per frame, coloured per cell (k red, m green, b blue).
-vtkNew<vtkActor> framesActor(const PathScene& scene) {
+vtkNew<vtkActor> framesActor(const PathScene& scene, float scale) {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkUnsignedCharArray> colours;
@@ -80,7 +87,7 @@ vtkNew<vtkActor> framesActor(const PathScene& scene) {
   mapper->SetColorModeToDirectScalars();
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
-  actor->GetProperty()->SetLineWidth(2.5F);
+  actor->GetProperty()->SetLineWidth(2.5F * scale);
   actor->GetProperty()->LightingOff();
   return actor;
 }
@@ -104,6 +111,33 @@ vtkNew<vtkActor> targetsActor(const PathScene& scene, int width, int height) {
   actor->GetProperty()->RenderPointsAsSpheresOn();
   actor->GetProperty()->LightingOff();
   return actor;
+}
+
+// The key, top left: one line per colour.
+void addLegend(vtkRenderer* renderer, const PathScene& scene, int height) {
+  const int size = std::clamp(height / 40, 8, 64);
+  struct Entry {
+    std::string text;
+    Rgb colour;
+  };
+  const Entry entries[] = {{"spline (" + std::to_string(scene.path.size()) + " poses)", kCurveColour},
+                           {"input points (" + std::to_string(scene.targets.size()) + ")", kTargetColour},
+                           {"k  tangent", kTangentColour},
+                           {"m = b x k", kBinormalColour},
+                           {"b  normal, out of the material", kNormalColour}};
+  int line = 0;
+  for (const auto& entry : entries) {
+    if (entry.colour.r == kTargetColour.r && scene.targets.empty()) continue;
+    vtkNew<vtkTextActor> text;
+    text->SetInput(entry.text.c_str());
+    text->GetTextProperty()->SetFontSize(size);
+    text->GetTextProperty()->SetColor(entry.colour.r / 255.0, entry.colour.g / 255.0, entry.colour.b / 255.0);
+    text->GetTextProperty()->SetJustificationToLeft();
+    text->GetTextProperty()->SetVerticalJustificationToTop();
+    text->SetDisplayPosition(size / 2, height - size / 2 - line * (size * 5 / 4));
+    renderer->AddActor2D(text);
+    ++line;
+  }
 }
 
 // Parallel projection along the view direction, fitted to every drawn point with a 6 % margin.
@@ -145,16 +179,19 @@ RgbImage renderPath(const PathScene& scene, const RenderConfig& config) {
   vtkObject::GlobalWarningDisplayOff();  // our errors are one line; VTK's own go nowhere
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(kBackgroundColour.r / 255.0, kBackgroundColour.g / 255.0, kBackgroundColour.b / 255.0);
-  vtkNew<vtkActor> path = pathActor(scene), frames = framesActor(scene);
+  vtkNew<vtkActor> path = pathActor(scene, lineScale(config)), frames = framesActor(scene, lineScale(config));
   vtkNew<vtkActor> targets = targetsActor(scene, config.width, config.height);
   renderer->AddActor(path);
   if (!scene.frames.empty()) renderer->AddActor(frames);
   if (!scene.targets.empty()) renderer->AddActor(targets);
   placeCamera(renderer, scene, config);
+  if (config.legend) addLegend(renderer, scene, config.height);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
-  window->SetMultiSamples(8);
+  // 8 samples of anti-aliasing; fewer for huge pictures, whose multisampled buffers would need gigabytes.
+  const double area = static_cast<double>(config.width) * config.height;
+  window->SetMultiSamples(area <= 4.2e6 ? 8 : area <= 1.7e7 ? 4 : 2);
   window->SetSize(config.width, config.height);
   window->AddRenderer(renderer);
   window->Render();

@@ -62,9 +62,10 @@ struct CliRun {
   std::string err;
 };
 
-CliRun run(const fs::path& dir, const std::string& args) {
+CliRun run(const fs::path& dir, const std::string& args, const std::string& environment = "") {
   const fs::path err = dir.parent_path() / (dir.filename().string() + ".stderr");
-  const std::string command = "cd '" + dir.string() + "' && '" SPACECURVE_CLI "' " + args + " >/dev/null 2>'" + err.string() + "'";
+  const std::string command = "cd '" + dir.string() + "' && " + environment + " '" SPACECURVE_CLI "' " + args +
+                              " >/dev/null 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
   std::ifstream in(err);
   std::stringstream text;
@@ -139,8 +140,9 @@ TEST_F(RenderPng, FramesEveryThinsTheFrames) {
 
 TEST_F(RenderPng, ViewChangesTheImage) {
   const Image iso = render("iso.png", "--width 400 --height 400");
-  const Image top = render("top.png", "--width 400 --height 400 --view z");
+  const Image top = render("top.png", "--width 400 --height 400 --view z --no-legend");
   const Image same = render("same.png", "--width 400 --height 400 --view 45,30");
+  const Image bare = render("bare.png", "--width 400 --height 400 --no-legend");
   std::size_t differ = 0, differ_same = 0;
   for (int y = 0; y < 400; ++y)
     for (int x = 0; x < 400; ++x) {
@@ -149,6 +151,15 @@ TEST_F(RenderPng, ViewChangesTheImage) {
     }
   EXPECT_GT(differ, 400U * 400U / 50U) << "more than 2 % of the pixels change";
   EXPECT_EQ(differ_same, 0U) << "iso is azimuth 45, elevation 30";
+  // The key is text in the top left corner: there, and only there, --no-legend changes the picture.
+  std::size_t key = 0;
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x)
+      if (distance(iso.at(x, y), bare.at(x, y)) > 30.0) {
+        ++key;
+        EXPECT_TRUE(x < 200 && y < 100) << x << "," << y;
+      }
+  EXPECT_GT(key, 100U);
   // From above, Table 1 is a ring: its middle is empty, and the drawing fills the square picture to the
   // 6 % margin of the camera fit (the frames stick out radially on every side).
   int x0 = 400, x1 = -1, y0 = 400, y1 = -1;
@@ -209,6 +220,18 @@ TEST_F(RenderPng, BadInputOneErrorNothingWritten) {
     EXPECT_EQ(r.err.rfind("spacecurve: error: ", 0), 0U) << c.args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << "\n" << r.err;
     EXPECT_EQ(entries(dir_), before) << c.args;
+  }
+}
+
+TEST_F(RenderPng, NoDisplayAndNoXvfbIsOneClearError) {
+  const std::set<std::string> before = entries(dir_);
+  for (const char* args : {"render table1.tsv -o out.png", "plan table1.tsv -o poses.csv --png out.png"}) {
+    const CliRun r = run(dir_, args, "env DISPLAY= PATH=/nonexistent");
+    EXPECT_EQ(r.exit_code, 5) << args << "\n" << r.err;
+    EXPECT_EQ(r.err, "spacecurve: error: no X display ($DISPLAY is not set) and Xvfb could not be started; expected a "
+                     "display or the package xvfb installed (scripts/install-deps.sh)\n")
+        << args;
+    EXPECT_EQ(entries(dir_), before) << args << ": nothing written, not even the pose CSV";
   }
 }
 
