@@ -19,7 +19,8 @@ spacecurve_test(test_io
   io/test_text_point_reader.cpp
   io/test_pcl_point_reader.cpp
   io/test_atomic_file.cpp
-  io/test_pose_csv.cpp)
+  io/test_pose_csv.cpp
+  io/test_point_writer.cpp)
 spacecurve_test(test_filters
   filters/test_merge_duplicates.cpp
   filters/test_duplicate_merge.cpp

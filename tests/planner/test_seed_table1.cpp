@@ -150,9 +150,10 @@ void expectJsonNear(const nlohmann::json& a, const nlohmann::json& b, const std:
   if (a.is_number() && b.is_number()) {
     EXPECT_NEAR(a.get<double>(), b.get<double>(), 1e-6) << path;
   } else if (a.is_object() && b.is_object()) {
-    EXPECT_EQ(a.size(), b.size()) << path;
+    // "config" is the CLI's echo of its options (tools/yaml_config.h), not the planner's report.
+    EXPECT_EQ(a.size(), b.size() - (path.empty() && b.contains("config") ? 1 : 0)) << path;
     for (auto it = b.begin(); it != b.end(); ++it)
-      if (it.key() != "input") {
+      if (it.key() != "input" && !(path.empty() && it.key() == "config")) {
         ASSERT_TRUE(a.contains(it.key())) << path << "/" << it.key();
         expectJsonNear(a[it.key()], it.value(), path + "/" + it.key());
       }
