@@ -8,6 +8,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(spacecurve 0.1 REQUIRED)
+# The package also names the installed command line, e.g. for add_custom_command steps.
+message(STATUS "spacecurve_EXECUTABLE=${spacecurve_EXECUTABLE}")
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE spacecurve::spacecurve)

@@ -52,6 +52,9 @@ endif()
 # Only the prefix is searched: nothing of the source or build tree can stand in for the install.
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/samples/consumer -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF ${launcher})
+if(NOT run_output MATCHES "spacecurve_EXECUTABLE=${prefix}/bin/spacecurve")
+  message(FATAL_ERROR "consumer_test: spacecurve_EXECUTABLE is not the installed program:\n${run_output}")
+endif()
 file(STRINGS ${WORK_DIR}/build/CMakeCache.txt found REGEX "^spacecurve_DIR:")
 if(NOT found STREQUAL "spacecurve_DIR:PATH=${prefix}/lib/cmake/spacecurve")
   message(FATAL_ERROR "consumer_test: spacecurve was found elsewhere than the install: ${found}")
