@@ -59,6 +59,16 @@ TEST_F(Config, CommandLineOverridesTheFile) {
   EXPECT_EQ(report["config"]["options"]["subdivisions"], "5");
 }
 
+// `spacecurve plan --config plan.yaml` alone: the input and outputs can be in the file too.
+TEST_F(Config, InputAndOutputsFromTheFile) {
+  writeFile(dir_ / "plan.yaml", "input: '" + sample_ + "'\noutput: poses.csv\nreport: report.json\nmethod: paper\n");
+  const CliRun run = runCli(dir_, "plan --config plan.yaml");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string csv = readFile(dir_ / "poses.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 521);  // header + 52 targets x 10 parts
+  EXPECT_EQ(nlohmann::json::parse(readFile(dir_ / "report.json"))["method"], "paper");
+}
+
 TEST_F(Config, BadFilesNameTheFileAndLine) {
   struct Case {
     std::string yaml;
