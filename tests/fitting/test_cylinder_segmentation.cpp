@@ -51,6 +51,8 @@ TYPED_TEST(CylinderSegmentationTyped, SegmentsAndFiltersByIndices) {
   pcl::PointIndices inliers;
   CylinderModel model;
   seg.segment(inliers, model);
+  // A point type with normals has them used (2-point hypotheses); the others are fitted without.
+  EXPECT_EQ(seg.segment().used_normals, pcl::traits::has_normal_v<TypeParam>);
   EXPECT_LE(test::axisAngleDeg(model.axis.direction, truth.axis.direction), 0.2);
   EXPECT_NEAR(model.radius, 40.0, 0.05);
   for (const auto i : inliers.indices) EXPECT_FALSE(scene.outlier[static_cast<std::size_t>(i)]);
