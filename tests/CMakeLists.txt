@@ -21,7 +21,8 @@ spacecurve_test(test_io
   io/test_atomic_file.cpp
   io/test_pose_csv.cpp
   io/test_pose_writers.cpp
-  io/test_octree_file.cpp)
+  io/test_octree_file.cpp
+  io/test_point_writer.cpp)
 target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)
 spacecurve_test(test_filters
   filters/test_merge_duplicates.cpp
