@@ -3,7 +3,7 @@ add_executable(spacecurve_cli spacecurve.cpp plan_command.cpp fit_cylinder_comma
 set_target_properties(spacecurve_cli PROPERTIES OUTPUT_NAME spacecurve)
 target_link_libraries(spacecurve_cli PRIVATE spacecurve::spacecurve CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 spacecurve_warnings(spacecurve_cli)
-install(TARGETS spacecurve_cli spacecurve_render_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS spacecurve_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Pictures (`render`, `plan --png`) and --quiet: option parsing only, no VTK.
 target_sources(spacecurve_cli PRIVATE render_options.cpp render_command.cpp render_launcher.cpp plan_png.cpp)
 
@@ -14,3 +14,4 @@ set_target_properties(spacecurve_render_cli PROPERTIES OUTPUT_NAME spacecurve-re
 target_link_libraries(spacecurve_render_cli PRIVATE spacecurve::render CLI11::CLI11 fmt::fmt)
 spacecurve_warnings(spacecurve_render_cli)
 add_dependencies(spacecurve_cli spacecurve_render_cli)
+install(TARGETS spacecurve_render_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
