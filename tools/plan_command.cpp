@@ -146,8 +146,8 @@ void runPlan(PlanOptions& o) {
   if (!csv) io::writePoses(std::cout, exported.path, o.exports.config);
 
   const planner::PlanReport& r = result.report;
-  if (!o.quiet)
-    std::cerr << fmt::format(
+  if (o.quiet) return;  // --quiet: no summary lines (errors are still printed)
+  std::cerr << fmt::format(
       "spacecurve plan: {} points read, {} outlier(s) removed, {} duplicate(s) merged (radius {:.4g}), {} targets, "
       "{}, {} poses -> {}{}; largest tangent correction {:.4g} deg\n",
       r.points_read, r.outliers.size(), r.duplicates_merged, r.merge_radius, r.targets, r.closed ? "closed" : "open",
