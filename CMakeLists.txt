@@ -30,7 +30,7 @@ find_package(yaml-cpp REQUIRED)  # spacecurve --config (tools/ only)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CGAL 5 REQUIRED)
-# Debian's octomap-config.cmake sets OCTOMAP_INCLUDE_DIRS and OCTOMAP_LIBRARIES (liboctomap, liboctomath).
+# octomap-config.cmake defines the imported targets octomap and octomath (and OCTOMAP_INCLUDE_DIRS).
 find_package(octomap REQUIRED)
 
 # One place sets the warnings of every target.
@@ -103,7 +103,7 @@ endforeach()
 # and definitions, so the installed package need not name them.
 target_include_directories(spacecurve SYSTEM PUBLIC "$<BUILD_INTERFACE:${PCL_INCLUDE_DIRS}>")
 target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt ${OCTOMAP_LIBRARIES})
+target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt octomap octomath)
 spacecurve_warnings(spacecurve)
 include(cmake/spacecurve_package.cmake)
 

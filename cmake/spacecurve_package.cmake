@@ -16,7 +16,9 @@ install(TARGETS spacecurve EXPORT spacecurveTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Every module's public headers (<module>/include/spacecurve/<module>/..., impl/*.hpp included).
 foreach(module ${SPACECURVE_MODULES})
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # path_renderer.h belongs to spacecurve_render (VTK), which is a program's library, not part of the package.
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+    PATTERN path_renderer.h EXCLUDE)
 endforeach()
 install(FILES ${SPACECURVE_GENERATED_INCLUDE_DIR}/spacecurve/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/spacecurve)
 

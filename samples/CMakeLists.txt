@@ -1,4 +1,5 @@
-# The example programs (samples/NN_*.cpp), each run by ctest with its output checked against known values.
+# The example programs (samples/NN_*.cpp), each run by ctest with its output checked against known values;
+# PASS_REGULAR_EXPRESSION replaces the exit-status check, so each run also prints a marker only when it exits 0.
 function(spacecurve_example name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE spacecurve::spacecurve)
@@ -13,20 +14,20 @@ spacecurve_example(04_full_pipeline)
 if(SPACECURVE_BUILD_TESTS)
   set(samples ${CMAKE_CURRENT_SOURCE_DIR})
   # The mug: radius 0.0393 m (README, tests/fitting/test_mug_scene.cpp), axis along the table's normal.
-  add_test(NAME example_01_fit_cylinder COMMAND 01_fit_cylinder ${samples}/table_scene_mug_stereo_textured.pcd)
+  add_test(NAME example_01_fit_cylinder COMMAND sh -c "\"$<TARGET_FILE:01_fit_cylinder>\" ${samples}/table_scene_mug_stereo_textured.pcd && echo example-exited-0")
   set_tests_properties(example_01_fit_cylinder PROPERTIES PASS_REGULAR_EXPRESSION
-    "points 307200, planes removed 2, cylinder radius 0\\.039[2-4] m")
+    "points 307200, planes removed 2, cylinder radius 0\\.039[2-4] m.*example-exited-0")
   # Table 1: 62 points, the 1 outlier, 9 duplicate pairs, 52 targets on a closed curve (the paper's data).
-  add_test(NAME example_02_order_and_spline COMMAND 02_order_and_spline ${samples}/seed_table1.tsv)
+  add_test(NAME example_02_order_and_spline COMMAND sh -c "\"$<TARGET_FILE:02_order_and_spline>\" ${samples}/seed_table1.tsv && echo example-exited-0")
   set_tests_properties(example_02_order_and_spline PROPERTIES PASS_REGULAR_EXPRESSION
-    "62 points, 1 outlier\\(s\\), 9 duplicate\\(s\\) merged, 52 targets, closed, spline length 459\\.[0-9]")
+    "62 points, 1 outlier\\(s\\), 9 duplicate\\(s\\) merged, 52 targets, closed, spline length 459\\.[0-9].*example-exited-0")
   # The dome: every b within 0.5 degrees of the sphere's true normal p / |p|.
-  add_test(NAME example_03_poses_on_a_surface COMMAND 03_poses_on_a_surface)
+  add_test(NAME example_03_poses_on_a_surface COMMAND sh -c "\"$<TARGET_FILE:03_poses_on_a_surface>\" && echo example-exited-0")
   set_tests_properties(example_03_poses_on_a_surface PROPERTIES PASS_REGULAR_EXPRESSION
-    "24 targets, closed, 240 poses, normal: surface, normal error mean 0\\.[0-9]+ deg, max 0\\.[0-4][0-9]* deg")
+    "24 targets, closed, 240 poses, normal: surface, normal error mean 0\\.[0-9]+ deg, max 0\\.[0-4][0-9]* deg.*example-exited-0")
   # Table 1 planned: 52 targets, closed, 520 poses (10 per interval, the paper's), arc length of the
   # regression report samples/expected/seed_table1_robust.report.json (459.40).
-  add_test(NAME example_04_full_pipeline COMMAND 04_full_pipeline ${samples}/seed_table1.tsv)
+  add_test(NAME example_04_full_pipeline COMMAND sh -c "\"$<TARGET_FILE:04_full_pipeline>\" ${samples}/seed_table1.tsv && echo example-exited-0")
   set_tests_properties(example_04_full_pipeline PROPERTIES PASS_REGULAR_EXPRESSION
-    "62 points, 52 targets, closed, 520 poses, arc length 459\\.40")
+    "62 points, 52 targets, closed, 520 poses, arc length 459\\.40.*example-exited-0")
 endif()

@@ -94,4 +94,4 @@ add_dependencies(test_render_png spacecurve_cli spacecurve_render_cli)
 gtest_discover_tests(test_render_png DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "DISPLAY=")
 # test_octree_file writes .ot files of other tree types through OctoMap itself.
 target_include_directories(test_io SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(test_io PRIVATE ${OCTOMAP_LIBRARIES})
+target_link_libraries(test_io PRIVATE octomap octomath)

@@ -115,8 +115,11 @@ void runPlan(PlanOptions& o) {
   }
   loadClearanceScene(o.clearance, o.config, o.cylinder.config.num_threads);
   o.config.validate();
-  const planner::PlanResult result = planner::plan(input, o.config);
+  planner::PlanResult result = planner::plan(input, o.config);
   const ExportPath exported = buildExportPath(result.poses, o.exports);
+  // The clearance covers the moves as written, approach and retract included: its indices are the CSV's rows.
+  if (o.config.scene && exported.path.poses.size() != result.poses.size())
+    result.report.clearance = poses::checkClearance(exported.path.poses, *o.config.scene, o.config.clearance);
   bar.finish();
 
   std::optional<io::AtomicFile> csv, report;

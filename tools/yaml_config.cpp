@@ -55,7 +55,9 @@ std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const 
   for (const auto& entry : root) {
     const std::size_t line = static_cast<std::size_t>(entry.first.Mark().line + 1);
     const std::string where = file_ + ":" + std::to_string(line) + ": ";
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar())
+      throw ConfigFileError(where + "a key that is not a word (a list or map); expected lines of option: value", 2);
+    const std::string key = entry.first.Scalar();
     const std::string name = optionName(key);
     const CLI::Option* opt = cmd->get_option_no_throw("--" + name);
     if (opt == nullptr) opt = cmd->get_option_no_throw(name);  // a positional, e.g. input

@@ -1,6 +1,8 @@
 // Point set writers: text (csv/txt/tsv/xyz), PCD (ascii/binary/binary_compressed via PCL), PLY.
 #include "spacecurve/io/point_writer.h"
 
+#include <cmath>
+#include <limits>
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -180,6 +182,14 @@ void writePoints(const PointSet& set, const std::string& path, const WriteOption
   const std::string ext = extensionOf(path);
   if (!isPointFileExtension(path))
     throw OutputError(path + ": unknown extension '" + ext + "'; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
+  if (ext == ".pcd" || ext == ".ply") {  // both hold float32: a value beyond its range would become inf
+    constexpr double kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
+    for (std::size_t i = 0; i < set.points.size(); ++i)
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(set.points[i][k]) > kFloatMax)
+          throw DataError(path + ": point " + std::to_string(i) + " has coordinate " + formatNumber(set.points[i][k]) +
+                          ", beyond float32's range; expected |value| <= 3.4e38 for " + ext);
+  }
   AtomicFile file(path);
   if (ext == ".pcd") {
     writePcd(set, file.stream(), options.pcd);

@@ -9,6 +9,7 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/parallel.h"
 
+#include <Eigen/Geometry>
 #include <nanoflann.hpp>
 
 namespace spacecurve::poses {
@@ -122,8 +123,17 @@ ClearanceResult ClearanceCheck::check(const std::vector<Pose>& poses) const {
   const bool cap_at_contact = result.contact_radius < r;
   const double t0 =
       cap_at_contact ? 0.0 : std::min(length, std::sqrt(std::max(0.0, result.contact_radius * result.contact_radius - r * r)));
-  const std::size_t balls = static_cast<std::size_t>(std::max(1.0, std::ceil((length - t0) / (2.0 * r))));
-  const double step = (length - t0) / static_cast<double>(balls);
+  // No cell is farther along the axis than the diagonal of the box around the cells and the poses, so the
+  // cover need not reach beyond it (a tool of length 1e12 costs no more than one as long as the scene), and
+  // at most kMaxBalls balls are used (a thin tool gets fewer, longer balls: still a cover, each a bit larger).
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& c : centres_) box.extend(c);
+  for (const Pose& pose : poses) box.extend(pose.position());
+  const double reach = std::min(length, box.isEmpty() ? 0.0 : box.diagonal().norm() + resolution_);
+  constexpr double kMaxBalls = 256.0;
+  const double covered = std::max(0.0, reach - t0);
+  const std::size_t balls = static_cast<std::size_t>(std::clamp(std::ceil(covered / (2.0 * r)), 1.0, kMaxBalls));
+  const double step = covered / static_cast<double>(balls);
   const double slack = 1.0 + 1e-9;
   const double ball_radius = std::sqrt(r * r + 0.25 * step * step) * slack;
   parallelFor(poses.size(), config_.num_threads, [&](std::size_t i) {

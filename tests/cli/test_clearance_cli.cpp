@@ -182,3 +182,40 @@ TEST_F(ClearanceCli, BadScenesAndToolsAreOneLineErrorsAndWriteNothing) {
 }
 
 }  // namespace
+
+// Approach and retract moves are checked too, and the reported indices are the CSV's rows (74 of them).
+TEST_F(ClearanceCli, ApproachAndRetractMovesAreCheckedAsCsvRows) {
+  const CliResult r = run(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses.csv --report r.json "
+                                      "--scene scene.xyz --resolution 1 --approach 10 --retract 10 ") + kTool);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir_ / "poses.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::size_t> expected;
+  std::size_t rows = 0;
+  for (; std::getline(in, line); ++rows) {
+    std::vector<double> f;
+    std::stringstream s(line);
+    for (std::string item; f.size() < 16 && std::getline(s, item, ',');) f.push_back(std::stod(item));
+    const Eigen::Vector3d p(f[4], f[5], f[6]), b(f[13], f[14], f[15]);
+    const double gap = spacecurve::test::separation(spacecurve::test::toolRectangle(p, b, 40, 5),
+                                                    spacecurve::test::boxRectangle({}));
+    ASSERT_GT(std::abs(gap), 1.5) << "row " << rows << " is too close to call";
+    if (gap < 0) expected.push_back(rows);
+  }
+  ASSERT_EQ(rows, 74u);
+  const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "r.json"));
+  EXPECT_EQ(report["clearance"]["checked_poses"], 74);
+  EXPECT_EQ(collidingIndices(report), expected);
+}
+
+// A tool far longer than the scene, or far thinner than its cells, costs no more than a bounded cover.
+TEST_F(ClearanceCli, HugeOrThinToolsFinish) {
+  for (const char* tool : {"--tool-radius 5 --tool-length 1e12", "--tool-radius 1e-6 --tool-length 40"}) {
+    const CliResult r = run(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses.csv --report r.json "
+                                        "--scene scene.xyz --resolution 1 ") + tool);
+    ASSERT_EQ(r.exit_code, 0) << tool << ": " << r.err;
+    const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "r.json"));
+    EXPECT_EQ(report["clearance"]["checked_poses"], 72) << tool;
+  }
+}

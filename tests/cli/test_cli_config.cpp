@@ -84,6 +84,7 @@ TEST_F(Config, BadFilesNameTheFileAndLine) {
            {"cylinder:\n  threshold: 2\n", 2, "plan.yaml:1: unknown option 'cylinder'"},
            {"subdivisions: [1, 2\nmethod: paper\n", 3, "plan.yaml:"},
            {"- 1\n- 2\n", 3, "plan.yaml:1: the file is not a map"},
+           {"method: paper\n{a: 1}: 2\n", 2, "plan.yaml:2: a key that is not a word"},
        }) {
     SCOPED_TRACE(c.yaml);
     writeFile(dir_ / "plan.yaml", c.yaml);

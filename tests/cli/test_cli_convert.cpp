@@ -145,6 +145,7 @@ TEST_F(Convert, PclReadsTheFilesWritten) {
 TEST_F(Convert, BadInputWritesNothing) {
   writeFile(dir_ / "in.csv", "1,2,3\n4,5,6\n");
   writeFile(dir_ / "in.abc", "1 2 3\n");
+  writeFile(dir_ / "big.xyz", "1 2 3\n1e39 2 3\n");
   const std::set<std::string> before = entries(dir_);
   struct Case {
     std::string args;
@@ -159,6 +160,8 @@ TEST_F(Convert, BadInputWritesNothing) {
            {"in.abc out.pcd", 3, "unknown extension '.abc'"},
            {"missing.csv out.pcd", 3, "missing.csv"},
            {"in.csv out.pcd --pcd-format zip", 2, "--pcd-format"},
+           {"big.xyz out.pcd", 4, "out.pcd: point 1 has coordinate 1e+39, beyond float32's range"},
+           {"big.xyz out.ply", 4, "out.ply: point 1 has coordinate 1e+39, beyond float32's range"},
        }) {
     SCOPED_TRACE(c.args);
     const CliRun run = runCli(dir_, "convert " + c.args);

@@ -20,11 +20,15 @@ set(prefix ${WORK_DIR}/prefix)
 file(REMOVE_RECURSE ${WORK_DIR})
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(installed lib/cmake/spacecurve/spacecurveConfig.cmake lib/cmake/spacecurve/spacecurveConfigVersion.cmake
-                  include/spacecurve/fitting/cylinder_segmentation.h include/spacecurve/version.h bin/spacecurve)
+                  include/spacecurve/fitting/cylinder_segmentation.h include/spacecurve/version.h bin/spacecurve
+                  bin/spacecurve-render)
   if(NOT EXISTS ${prefix}/${installed})
     message(FATAL_ERROR "consumer_test: the install has no ${installed}")
   endif()
 endforeach()
+if(EXISTS ${prefix}/include/spacecurve/render/path_renderer.h)
+  message(FATAL_ERROR "consumer_test: the install has the VTK renderer's header, whose library it does not install")
+endif()
 
 # The version rule (SameMinorVersion while at 0.x): a request for 0.1 is met by 0.1.y only.
 function(check_version requested expected)

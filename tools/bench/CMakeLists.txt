@@ -10,5 +10,5 @@ target_link_libraries(bench_surface_normal PRIVATE spacecurve::spacecurve ${PCL_
 spacecurve_warnings(bench_surface_normal)
 add_executable(bench_clearance bench_clearance.cpp)
 target_include_directories(bench_clearance SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(bench_clearance PRIVATE spacecurve::spacecurve ${OCTOMAP_LIBRARIES})
+target_link_libraries(bench_clearance PRIVATE spacecurve::spacecurve octomap octomath)
 spacecurve_warnings(bench_clearance)
