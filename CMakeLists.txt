@@ -38,6 +38,7 @@ endfunction()
 set(SPACECURVE_MODULES common io filters fitting curves poses planner)
 add_library(spacecurve
   common/src/kd_tree.cpp
+  common/src/point_grid.cpp
   io/src/atomic_file.cpp
   io/src/point_reader.cpp
   io/src/text_point_reader.cpp

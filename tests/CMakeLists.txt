@@ -15,6 +15,8 @@ function(spacecurve_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+spacecurve_test(test_common
+  common/test_point_grid.cpp)
 spacecurve_test(test_io
   io/test_text_point_reader.cpp
   io/test_pcl_point_reader.cpp

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -97,19 +98,28 @@ Errors compare(const Points3& estimated, const Points3& truth) {
   return e;
 }
 
-class AnalyticSurface : public ::testing::TestWithParam<int> {};
+Surface analytic(int which) {
+  return which == 0 ? sphereCap() : which == 1 ? saddle() : which == 2 ? cone() : torusPatch();
+}
+
+// Both fits (the closed-form quadric default and CGAL's jet) on every analytic surface.
+class AnalyticSurface : public ::testing::TestWithParam<std::tuple<int, SurfaceFit>> {};
 
 TEST_P(AnalyticSurface, NormalsWithinGoalsAndNoSignFlip) {
-  const Surface s = GetParam() == 0 ? sphereCap() : GetParam() == 1 ? saddle() : GetParam() == 2 ? cone() : torusPatch();
+  const int which = std::get<0>(GetParam());
+  const Surface s = analytic(which);
   // Without a viewpoint: consistent along the curve by CGAL's MST orientation.
-  const SurfaceNormal free(s.scan);
+  SurfaceNormalConfig fit_only;
+  fit_only.fit = std::get<1>(GetParam());
+  const SurfaceNormal free(s.scan, fit_only);
   const Errors e = compare(free.normalsAt(s.curve), s.true_normals);
-  std::printf("surface %d: normal error mean %.3f deg, max %.3f deg\n", GetParam(), e.mean, e.max);
+  std::printf("surface %d, %s: normal error mean %.3f deg, max %.3f deg\n", which,
+              fit_only.fit == SurfaceFit::kQuadric ? "quadric" : "CGAL jet", e.mean, e.max);
   EXPECT_LE(e.mean, 0.3);
   EXPECT_LE(e.max, 1.0);
   EXPECT_TRUE(e.consistent);
   // With a viewpoint outside the material: every normal points out (towards it).
-  SurfaceNormalConfig config;
+  SurfaceNormalConfig config = fit_only;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < s.curve.size(); ++i) centroid += (s.curve[i] + 400 * s.true_normals[i]) / s.curve.size();
   config.viewpoint = centroid;
@@ -117,7 +127,29 @@ TEST_P(AnalyticSurface, NormalsWithinGoalsAndNoSignFlip) {
   const Points3 n = seen.normalsAt(s.curve);
   for (std::size_t i = 0; i < n.size(); ++i) EXPECT_LT(angleDeg(n[i], s.true_normals[i]), 1.0) << i;
 }
-INSTANTIATE_TEST_SUITE_P(SphereSaddleConeTorus, AnalyticSurface, ::testing::Values(0, 1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(SphereSaddleConeTorus, AnalyticSurface,
+                         ::testing::Combine(::testing::Values(0, 1, 2, 3),
+                                            ::testing::Values(SurfaceFit::kQuadric, SurfaceFit::kCgalJet)));
+
+TEST(SurfaceNormal, IdenticalForOneAndTwoThreads) {
+  const Surface s = cone();
+  Points3 dense;  // enough queries for the parallel loop to split (it runs serially below 1024)
+  for (int rep = 0; rep < 8; ++rep)
+    for (const auto& p : s.curve) dense.push_back(p + Eigen::Vector3d(0.01 * rep, 0, 0));
+  for (const SurfaceFit fit : {SurfaceFit::kQuadric, SurfaceFit::kCgalJet}) {
+    SurfaceNormalConfig one, two;
+    one.fit = two.fit = fit;
+    one.num_threads = 1;
+    two.num_threads = 2;
+    const auto a = SurfaceNormal(s.scan, one).estimate(dense), b = SurfaceNormal(s.scan, two).estimate(dense);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].normal, b[i].normal) << i;
+      EXPECT_EQ(a[i].projected, b[i].projected) << i;
+      EXPECT_EQ(a[i].neighbours, b[i].neighbours) << i;
+    }
+  }
+}
 
 TEST(SurfaceNormal, AgreesWithTheCylinderNormalOnADenseCylinderScan) {
   const double r = 50;
@@ -155,7 +187,10 @@ TEST(SurfaceNormal, ThinPlateScannedFromBothSidesWithHolesAndOutliers) {
   // never from the other face (which would be the plate's bottom, pointing down or tilted wildly).
   SurfaceNormalConfig config;
   config.viewpoint = Eigen::Vector3d(0, 0, 300);
-  for (const Points3& normals : {SurfaceNormal(scan, config).normalsAt(curve), SurfaceNormal(scan).normalsAt(curve)}) {
+  SurfaceNormalConfig jet = config;
+  jet.fit = SurfaceFit::kCgalJet;
+  for (const Points3& normals : {SurfaceNormal(scan, config).normalsAt(curve), SurfaceNormal(scan).normalsAt(curve),
+                                 SurfaceNormal(scan, jet).normalsAt(curve)}) {
     double mean = 0;
     for (const auto& n : normals) {
       EXPECT_LT(angleDeg(n, Eigen::Vector3d::UnitZ()), 10.0);
@@ -167,10 +202,13 @@ TEST(SurfaceNormal, ThinPlateScannedFromBothSidesWithHolesAndOutliers) {
 
 TEST(SurfaceNormal, ProjectsOntoTheFittedSurfaceAndRejectsTinyScans) {
   const Surface s = sphereCap();
-  const SurfaceNormal normals(s.scan);
   Points3 lifted;
   for (std::size_t i = 0; i < s.curve.size(); ++i) lifted.push_back(s.curve[i] + 0.5 * s.true_normals[i]);
-  for (const auto& e : normals.estimate(lifted)) EXPECT_NEAR(e.projected.norm(), 120.0, 0.05);
+  for (const SurfaceFit fit : {SurfaceFit::kQuadric, SurfaceFit::kCgalJet}) {
+    SurfaceNormalConfig config;
+    config.fit = fit;
+    for (const auto& e : SurfaceNormal(s.scan, config).estimate(lifted)) EXPECT_NEAR(e.projected.norm(), 120.0, 0.05);
+  }
   EXPECT_THROW(SurfaceNormal(Points3(10, Eigen::Vector3d::Zero())), DataError);
   SurfaceNormalConfig tiny;
   tiny.neighbourhoods = {6};

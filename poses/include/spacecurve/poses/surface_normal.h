@@ -1,7 +1,7 @@
 #pragma once
 /// \file surface_normal.h
 /// \brief The projection normal generalised to any surface: normals from a dense scan of the workpiece,
-/// by local jet fitting (CGAL's Monge_via_jet_fitting), oriented consistently along the curve.
+/// by local degree-2 jet (quadric) fitting, oriented consistently along the curve.
 
 #include <memory>
 #include <optional>
@@ -12,8 +12,20 @@
 
 namespace spacecurve::poses {
 
+/// \brief How the local surface is fitted to a neighbourhood.
+enum class SurfaceFit {
+  /// Default: the least-squares quadric z = c0 + c1 x + c2 y + c3 x^2 + c4 xy + c5 y^2 in the PCA frame of
+  /// the closest 64 neighbours, solved from 6x6 normal equations accumulated once over the growing
+  /// neighbourhoods (the same degree-2 jet as CGAL's, without its SVD and Monge-form extraction).
+  kQuadric,
+  /// CGAL's Monge_via_jet_fitting (degree-2 jet in the PCA frame of each neighbourhood, then the Monge
+  /// form); about ten times slower, the same accuracy on the analytic tests.
+  kCgalJet,
+};
+
 /// \brief Options of SurfaceNormal.
 struct SurfaceNormalConfig {
+  SurfaceFit fit = SurfaceFit::kQuadric;
   /// Neighbourhood sizes tried at each point (nearest surface points). The largest whose jet fits as
   /// well as the best (noise estimate, rms over the degrees of freedom left, within `residual_factor` of
   /// the smallest allowing for each estimate's sampling spread) is used: large where the surface is flat
@@ -41,12 +53,13 @@ struct SurfaceEstimate {
   int neighbours = 0;                                  ///< neighbourhood size used
 };
 
-/// \brief Normals of a dense surface scan at curve points, by CGAL jet fitting on the neighbourhoods the
+/// \brief Normals of a dense surface scan at curve points, by local jet fitting on the neighbourhoods the
 /// curve touches (never the whole cloud).
-/// \details For each query: the nearest scan point and its k nearest neighbours; neighbours farther from
-/// the PCA plane of the closest 16 than half their radius are dropped (the other face of a thin part,
-/// gross outliers); a degree-2 jet (Monge form) is fitted; the residual picks k. CGAL types stay in the
-/// implementation.
+/// \details The scan is put in a uniform grid (PointGrid, O(N)); for each query its k nearest scan
+/// points; neighbours farther from the PCA plane of the closest 64 than half their radius are dropped
+/// (the other face of a thin part, gross outliers); a degree-2 jet is fitted (SurfaceFit); the residual
+/// picks k. Queries run in parallel (`num_threads`), each independently, so the result does not depend
+/// on the thread count. CGAL types stay in the implementation.
 /// \code
 ///   spacecurve::poses::SurfaceNormal normals(scan_points, {});
 ///   spacecurve::Points3 b = normals.normalsAt(curve_points);   // consistent along the curve

@@ -1,0 +1,142 @@
+#include "spacecurve/common/point_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "spacecurve/common/parallel.h"
+
+namespace spacecurve {
+namespace {
+
+struct Box {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
+  Box& operator+=(const Box& o) {
+    lo = lo.cwiseMin(o.lo);
+    hi = hi.cwiseMax(o.hi);
+    return *this;
+  }
+};
+
+}  // namespace
+
+PointGrid::PointGrid(const Points3& points, int num_threads) {
+  if (points.size() >= std::numeric_limits<std::uint32_t>::max()) throw std::length_error("PointGrid: too many points");
+  const std::size_t n = points.size();
+  if (n == 0) {
+    start_.assign(2, 0);
+    return;
+  }
+  const Box box = blockedReduce<Box>(n, num_threads, [&](std::size_t b, std::size_t e, Box& part) {
+    for (std::size_t i = b; i < e; ++i) {
+      part.lo = part.lo.cwiseMin(points[i]);
+      part.hi = part.hi.cwiseMax(points[i]);
+    }
+  });
+  lo_ = box.lo;
+  hi_ = box.hi;
+  const Eigen::Vector3d extent = (hi_ - lo_).cwiseMax(1e-9 * std::max(1.0, (hi_ - lo_).maxCoeff()));
+  cell_ = std::cbrt(2.0 * extent.prod() / static_cast<double>(n));
+  const auto cells = [&](double h, std::size_t* dims) {
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = std::max(1.0, std::ceil(extent[a] / h));
+      total *= d;
+      if (dims) dims[a] = static_cast<std::size_t>(d);
+    }
+    return total;
+  };
+  while (cells(cell_, nullptr) > 2.0 * static_cast<double>(n) + 8.0) cell_ *= 1.25;
+  cells(cell_, dims_);
+  const std::size_t total = dims_[0] * dims_[1] * dims_[2];
+
+  // Counting sort by cell (stable: the order within a cell is the input order).
+  std::vector<std::uint32_t> cell_of(n);
+  parallelFor(n, num_threads, [&](std::size_t i) {
+    cell_of[i] = static_cast<std::uint32_t>((cellOf(points[i], 0) * dims_[1] + cellOf(points[i], 1)) * dims_[2] +
+                                            cellOf(points[i], 2));
+  });
+  start_.assign(total + 1, 0);
+  for (const std::uint32_t c : cell_of) ++start_[c + 1];
+  for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  points_.resize(n);
+  index_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t slot = fill[cell_of[i]]++;
+    points_[slot] = points[i];
+    index_[slot] = static_cast<std::uint32_t>(i);
+  }
+}
+
+std::size_t PointGrid::cellOf(const Eigen::Vector3d& p, int axis) const {
+  const double c = std::floor((p[axis] - lo_[axis]) / cell_);
+  if (!(c > 0.0)) return 0;
+  return std::min(static_cast<std::size_t>(c), dims_[axis] - 1);
+}
+
+std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& query, std::size_t k) const {
+  k = std::min(k, points_.size());
+  std::vector<Neighbour> out;
+  if (k == 0) return out;
+  struct Found {
+    double squared;
+    std::uint32_t index, slot;
+    bool operator<(const Found& o) const { return squared < o.squared || (squared == o.squared && index < o.index); }
+  };
+  std::vector<Found> found;  // candidates; cut to the best k whenever it holds more
+  found.reserve(4 * k + 64);
+  const long c[3] = {static_cast<long>(cellOf(query, 0)), static_cast<long>(cellOf(query, 1)),
+                     static_cast<long>(cellOf(query, 2))};
+  const long d[3] = {static_cast<long>(dims_[0]), static_cast<long>(dims_[1]), static_cast<long>(dims_[2])};
+  const long max_ring = std::max({d[0], d[1], d[2]});
+  const auto visit = [&](long x, long y, long z) {
+    const std::size_t cell = (static_cast<std::size_t>(x) * dims_[1] + static_cast<std::size_t>(y)) * dims_[2] +
+                             static_cast<std::size_t>(z);
+    for (std::uint32_t s = start_[cell]; s < start_[cell + 1]; ++s)
+      found.push_back({(points_[s] - query).squaredNorm(), index_[s], s});
+  };
+  for (long r = 0; r <= max_ring; ++r) {
+    // The cells at Chebyshev distance exactly r from the query's cell (clipped to the grid), visiting only
+    // those: an axis whose range is clipped on both sides has no shell face of its own.
+    const bool y_face = c[1] - r >= 0 || c[1] + r < d[1], z_face = c[2] - r >= 0 || c[2] + r < d[2];
+    for (long x = std::max(0L, c[0] - r); x <= std::min(d[0] - 1, c[0] + r); ++x) {
+      const bool x_edge = std::abs(x - c[0]) == r;
+      if (!x_edge && !y_face && !z_face) {
+        x = std::max(x, c[0] + r - 1);
+        continue;
+      }
+      for (long y = std::max(0L, c[1] - r); y <= std::min(d[1] - 1, c[1] + r); ++y) {
+        const bool edge = x_edge || std::abs(y - c[1]) == r;
+        if (!edge && !z_face) {
+          y = std::max(y, c[1] + r - 1);
+          continue;
+        }
+        for (long z = std::max(0L, c[2] - r); z <= std::min(d[2] - 1, c[2] + r); ++z)
+          if (edge || std::abs(z - c[2]) == r) visit(x, y, z);
+          else z = std::max(z, c[2] + r - 1);  // skip the interior of the shell
+      }
+    }
+    // Every point not yet visited lies beyond a face of the visited box that is inside the grid.
+    double bound = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] - r > 0) bound = std::min(bound, query[a] - (lo_[a] + static_cast<double>(c[a] - r) * cell_));
+      if (c[a] + r + 1 < d[a]) bound = std::min(bound, lo_[a] + static_cast<double>(c[a] + r + 1) * cell_ - query[a]);
+    }
+    if (found.size() >= k) {
+      std::nth_element(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(k - 1), found.end());
+      found.resize(k);
+      if (found[k - 1].squared < bound * bound) break;  // (an infinite bound: the whole grid is visited)
+    }
+    if (bound == std::numeric_limits<double>::infinity()) break;
+  }
+  std::sort(found.begin(), found.end());
+  out.reserve(k);
+  for (std::size_t i = 0; i < k; ++i) out.push_back({found[i].index, std::sqrt(found[i].squared), points_[found[i].slot]});
+  return out;
+}
+
+}  // namespace spacecurve
