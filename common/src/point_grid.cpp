@@ -88,6 +88,7 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
     bool operator<(const Found& o) const { return squared < o.squared || (squared == o.squared && index < o.index); }
   };
   std::vector<Found> found;  // candidates; cut to the best k whenever it holds more
+  double worst = std::numeric_limits<double>::infinity();  // the k-th squared distance once k are found
   found.reserve(4 * k + 64);
   const long c[3] = {static_cast<long>(cellOf(query, 0)), static_cast<long>(cellOf(query, 1)),
                      static_cast<long>(cellOf(query, 2))};
@@ -96,8 +97,10 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
   const auto visit = [&](long x, long y, long z) {
     const std::size_t cell = (static_cast<std::size_t>(x) * dims_[1] + static_cast<std::size_t>(y)) * dims_[2] +
                              static_cast<std::size_t>(z);
-    for (std::uint32_t s = start_[cell]; s < start_[cell + 1]; ++s)
-      found.push_back({(points_[s] - query).squaredNorm(), index_[s], s});
+    for (std::uint32_t s = start_[cell]; s < start_[cell + 1]; ++s) {
+      const double squared = (points_[s] - query).squaredNorm();
+      if (squared <= worst) found.push_back({squared, index_[s], s});
+    }
   };
   for (long r = 0; r <= max_ring; ++r) {
     // The cells at Chebyshev distance exactly r from the query's cell (clipped to the grid), visiting only
@@ -129,6 +132,7 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
     if (found.size() >= k) {
       std::nth_element(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(k - 1), found.end());
       found.resize(k);
+      worst = found[k - 1].squared;  // nothing farther can enter
       if (found[k - 1].squared < bound * bound) break;  // (an infinite bound: the whole grid is visited)
     }
     if (bound == std::numeric_limits<double>::infinity()) break;

@@ -72,25 +72,35 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 struct QuadricSums {
-  Matrix6 ata = Matrix6::Zero();
-  Vector6 atz = Vector6::Zero();
+  // Moments of the monomials: m[0..14] = 1 x y x2 xy y2 x3 x2y xy2 y3 x4 x3y x2y2 xy3 y4; t = z times
+  // 1 x y x2 xy y2; zz = z^2. The 6x6 normal matrix is built from them.
+  double m[15] = {};
+  double t[6] = {};
   double zz = 0.0;
   std::size_t count = 0;
 
   void add(const QuadricFrame& f, const Eigen::Vector3d& p) {
     const Eigen::Vector3d d = p - f.origin;
     const double x = d.dot(f.u) / f.scale, y = d.dot(f.v) / f.scale, z = d.dot(f.n);
-    Vector6 row;
-    row << 1.0, x, y, x * x, x * y, y * y;
-    ata.selfadjointView<Eigen::Lower>().rankUpdate(row);
-    atz += row * z;
+    const double x2 = x * x, xy = x * y, y2 = y * y;
+    const double mono[15] = {1.0, x, y, x2, xy, y2, x2 * x, x2 * y, x * y2, y2 * y, x2 * x2, x2 * xy, x2 * y2, xy * y2, y2 * y2};
+    for (int i = 0; i < 15; ++i) m[i] += mono[i];
+    for (int i = 0; i < 6; ++i) t[i] += mono[i] * z;
     zz += z * z;
     ++count;
   }
   // Coefficients and the noise estimate sqrt(SSE / (count - 6)), SSE = z'z - c'A'z at the solution.
   std::pair<Vector6, double> solve() const {
-    const Matrix6 full = ata.selfadjointView<Eigen::Lower>();
-    const Vector6 c = full.ldlt().solve(atz);
+    // Row i of the design is monomial i (0..5); entry (i, j) is the moment of their product.
+    static constexpr int kProduct[6][6] = {{0, 1, 2, 3, 4, 5},      {1, 3, 4, 6, 7, 8},      {2, 4, 5, 7, 8, 9},
+                                           {3, 6, 7, 10, 11, 12},   {4, 7, 8, 11, 12, 13},   {5, 8, 9, 12, 13, 14}};
+    Matrix6 ata;
+    Vector6 atz;
+    for (int i = 0; i < 6; ++i) {
+      atz[i] = t[i];
+      for (int j = 0; j < 6; ++j) ata(i, j) = m[kProduct[i][j]];
+    }
+    const Vector6 c = ata.ldlt().solve(atz);
     const double sse = std::max(0.0, zz - c.dot(atz));
     return {c, std::sqrt(sse / static_cast<double>(count - 6))};
   }
@@ -99,6 +109,14 @@ struct QuadricSums {
 double quadricHeight(const Vector6& c, double x, double y) {
   return c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y;
 }
+
+// A fitted local surface: the quadric z = c(x, y) over the frame's plane (x, y scaled by frame.scale).
+struct LocalFit {
+  QuadricFrame frame;
+  Vector6 c = Vector6::Zero();
+  double residual = 0.0;
+  int k = 0;
+};
 
 }  // namespace
 
@@ -109,21 +127,23 @@ struct SurfaceNormal::Impl {
   SurfaceNormalConfig config;
   PointGrid grid;  // holds its own copy of the scan
 
-  SurfaceEstimate one(const Eigen::Vector3d& query) const;
-  // The fit on `sheet` (nearest point first); fills everything of `out` but `nearest`.
-  void fitCgal(const Eigen::Vector3d& query, const Points3& sheet, SurfaceEstimate& out) const;
-  void fitQuadric(const Eigen::Vector3d& query, const Points3& sheet, const QuadricFrame& frame,
-                  SurfaceEstimate& out) const;
+  // The fit around one scan point (the nearest to some query): its neighbourhood, one sheet, the jet.
+  LocalFit fitAt(const Eigen::Vector3d& centre) const;
+  LocalFit fitCgal(const Points3& sheet) const;
+  LocalFit fitQuadric(const Points3& sheet, const QuadricFrame& frame) const;
+  // The estimate at `query` from the fit around its nearest scan point.
+  SurfaceEstimate evaluate(const LocalFit& fit, const Eigen::Vector3d& query, const Eigen::Vector3d& nearest) const;
+  std::vector<SurfaceEstimate> all(const Points3& queries) const;
   std::size_t needed() const { return static_cast<std::size_t>((config.jet_degree + 1) * (config.jet_degree + 2) / 2) + 2; }
   // The largest size that fits as well as the best: within `residual_factor` of the smallest noise
   // estimate, each estimate allowed its own sampling spread (relative sigma 1 / sqrt(2 (k - 6))) x 4.
-  int choose(const std::vector<std::pair<int, double>>& trials, const Eigen::Vector3d& query) const;
+  int choose(const std::vector<std::pair<int, double>>& trials, const Eigen::Vector3d& centre) const;
 };
 
-int SurfaceNormal::Impl::choose(const std::vector<std::pair<int, double>>& trials, const Eigen::Vector3d& query) const {
+int SurfaceNormal::Impl::choose(const std::vector<std::pair<int, double>>& trials, const Eigen::Vector3d& centre) const {
   if (trials.empty()) throw DataError("surface normal: fewer than " + std::to_string(needed()) + " scan points near (" +
-                                      std::to_string(query.x()) + ", " + std::to_string(query.y()) + ", " +
-                                      std::to_string(query.z()) + ")");
+                                      std::to_string(centre.x()) + ", " + std::to_string(centre.y()) + ", " +
+                                      std::to_string(centre.z()) + ")");
   double best = std::numeric_limits<double>::infinity();
   for (const auto& [k, noise] : trials) best = std::min(best, noise * (1.0 + 4.0 / std::sqrt(2.0 * (k - 6))));
   int chosen_k = trials.front().first;
@@ -132,12 +152,10 @@ int SurfaceNormal::Impl::choose(const std::vector<std::pair<int, double>>& trial
   return chosen_k;
 }
 
-SurfaceEstimate SurfaceNormal::Impl::one(const Eigen::Vector3d& query) const {
-  SurfaceEstimate out;
-  const int largest = *std::max_element(config.neighbourhoods.begin(), config.neighbourhoods.end());
-  out.nearest = grid.nearest(query, 1).front().point;
+LocalFit SurfaceNormal::Impl::fitAt(const Eigen::Vector3d& centre) const {
   // Centred on the nearest scan point, not on the query (a query over a hole would reach across it).
-  const auto around = grid.nearest(out.nearest, static_cast<std::size_t>(largest));
+  const int largest = *std::max_element(config.neighbourhoods.begin(), config.neighbourhoods.end());
+  const auto around = grid.nearest(centre, static_cast<std::size_t>(largest));
   // One sheet only: drop neighbours far off the PCA plane of the closest 64 (half their radius away: the
   // other face of a thin part, gross outliers).
   const std::size_t core = std::min<std::size_t>(64, around.size());
@@ -153,18 +171,12 @@ SurfaceEstimate SurfaceNormal::Impl::one(const Eigen::Vector3d& query) const {
   sheet.reserve(around.size());
   for (const auto& n : around)
     if (std::abs((n.point - mean).dot(plane)) <= reach) sheet.push_back(n.point);
-  if (config.fit == SurfaceFit::kCgalJet) {
-    fitCgal(query, sheet, out);
-  } else {
-    const double scale = std::sqrt(std::max(pca.eigenvalues()[2], 1e-300) / static_cast<double>(core));
-    fitQuadric(query, sheet, {sheet.front(), pca.eigenvectors().col(2), pca.eigenvectors().col(1), plane, scale}, out);
-  }
-  if (config.viewpoint && out.normal.dot(*config.viewpoint - out.nearest) < 0.0) out.normal = -out.normal;
-  return out;
+  if (config.fit == SurfaceFit::kCgalJet) return fitCgal(sheet);
+  const double scale = std::sqrt(std::max(pca.eigenvalues()[2], 1e-300) / static_cast<double>(core));
+  return fitQuadric(sheet, {sheet.front(), pca.eigenvectors().col(2), pca.eigenvectors().col(1), plane, scale});
 }
 
-void SurfaceNormal::Impl::fitQuadric(const Eigen::Vector3d& query, const Points3& sheet, const QuadricFrame& frame,
-                                     SurfaceEstimate& out) const {
+LocalFit SurfaceNormal::Impl::fitQuadric(const Points3& sheet, const QuadricFrame& frame) const {
   // Noise estimates of the growing neighbourhoods from one pass of the normal equations.
   std::vector<int> sizes;
   for (const int k : config.neighbourhoods) {
@@ -182,61 +194,93 @@ void SurfaceNormal::Impl::fitQuadric(const Eigen::Vector3d& query, const Points3
     trials.push_back({use, noise});
     coefficients.push_back(c);
   }
-  const int chosen_k = choose(trials, query);
-  Vector6 c = coefficients[static_cast<std::size_t>(std::find_if(trials.begin(), trials.end(), [&](const auto& t) {
-                                                      return t.first == chosen_k;
-                                                    }) - trials.begin())];
-  double noise = 0.0;
-  for (const auto& t : trials)
-    if (t.first == chosen_k) noise = t.second;
+  LocalFit fit;
+  fit.frame = frame;
+  fit.k = choose(trials, frame.origin);
+  const std::size_t chosen = static_cast<std::size_t>(
+      std::find_if(trials.begin(), trials.end(), [&](const auto& t) { return t.first == fit.k; }) - trials.begin());
+  fit.c = coefficients[chosen];
+  fit.residual = trials[chosen].second;
   // One robust pass without the neighbours beyond 3 noise sigmas (the nearest point always kept).
   QuadricSums inliers;
   const auto residual = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d d = p - frame.origin;
-    return d.dot(frame.n) - quadricHeight(c, d.dot(frame.u) / frame.scale, d.dot(frame.v) / frame.scale);
+    return d.dot(frame.n) - quadricHeight(fit.c, d.dot(frame.u) / frame.scale, d.dot(frame.v) / frame.scale);
   };
-  for (int i = 0; i < chosen_k; ++i)
-    if (i == 0 || std::abs(residual(sheet[static_cast<std::size_t>(i)])) <= 3.0 * noise) inliers.add(frame, sheet[static_cast<std::size_t>(i)]);
-  if (inliers.count >= needed() && inliers.count < static_cast<std::size_t>(chosen_k)) std::tie(c, noise) = inliers.solve();
-  // The normal where the query projects onto the quadric: the gradient of z(x, y) at the query's (x, y).
-  const Eigen::Vector3d d = query - frame.origin;
-  const double x = d.dot(frame.u) / frame.scale, y = d.dot(frame.v) / frame.scale;
-  const double gx = (c[1] + 2 * c[3] * x + c[4] * y) / frame.scale, gy = (c[2] + c[4] * x + 2 * c[5] * y) / frame.scale;
-  out.normal = (frame.n - gx * frame.u - gy * frame.v).normalized();
-  out.projected = frame.origin + x * frame.scale * frame.u + y * frame.scale * frame.v + quadricHeight(c, x, y) * frame.n;
-  out.residual = noise;
-  out.neighbours = chosen_k;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(fit.k); ++i)
+    if (i == 0 || std::abs(residual(sheet[i])) <= 3.0 * fit.residual) inliers.add(frame, sheet[i]);
+  if (inliers.count >= needed() && inliers.count < static_cast<std::size_t>(fit.k)) std::tie(fit.c, fit.residual) = inliers.solve();
+  return fit;
 }
 
-void SurfaceNormal::Impl::fitCgal(const Eigen::Vector3d& query, const Points3& sheet_points, SurfaceEstimate& out) const {
+SurfaceEstimate SurfaceNormal::Impl::evaluate(const LocalFit& fit, const Eigen::Vector3d& query,
+                                              const Eigen::Vector3d& nearest) const {
+  // The normal where the query projects onto the quadric, not at the fit's origin (the nearest scan point
+  // can be a spacing away): the gradient of z(x, y) at the query's (x, y).
+  const QuadricFrame& f = fit.frame;
+  const Vector6& c = fit.c;
+  const Eigen::Vector3d d = query - f.origin;
+  const double x = d.dot(f.u) / f.scale, y = d.dot(f.v) / f.scale;
+  const double gx = (c[1] + 2 * c[3] * x + c[4] * y) / f.scale, gy = (c[2] + c[4] * x + 2 * c[5] * y) / f.scale;
+  SurfaceEstimate out;
+  out.nearest = nearest;
+  out.normal = (f.n - gx * f.u - gy * f.v).normalized();
+  out.projected = f.origin + x * f.scale * f.u + y * f.scale * f.v + quadricHeight(c, x, y) * f.n;
+  out.residual = fit.residual;
+  out.neighbours = fit.k;
+  if (config.viewpoint && out.normal.dot(*config.viewpoint - out.nearest) < 0.0) out.normal = -out.normal;
+  return out;
+}
+
+std::vector<SurfaceEstimate> SurfaceNormal::Impl::all(const Points3& queries) const {
+  // Dense poses share nearest scan points: one fit per distinct nearest point, evaluated at each query.
+  std::vector<PointGrid::Neighbour> nearest(queries.size(), PointGrid::Neighbour{0, 0.0, Eigen::Vector3d::Zero()});
+  parallelFor(queries.size(), config.num_threads, [&](std::size_t j) { nearest[j] = grid.nearest(queries[j], 1).front(); });
+  std::vector<std::size_t> distinct(queries.size());
+  for (std::size_t j = 0; j < queries.size(); ++j) distinct[j] = nearest[j].index;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  std::vector<Eigen::Vector3d> centre(distinct.size());
+  for (std::size_t j = 0; j < queries.size(); ++j)
+    centre[static_cast<std::size_t>(std::lower_bound(distinct.begin(), distinct.end(), nearest[j].index) - distinct.begin())] =
+        nearest[j].point;
+  std::vector<LocalFit> fits(distinct.size());
+  parallelFor(distinct.size(), config.num_threads, [&](std::size_t i) { fits[i] = fitAt(centre[i]); });
+  std::vector<SurfaceEstimate> out(queries.size());
+  parallelFor(queries.size(), config.num_threads, [&](std::size_t j) {
+    const auto i = std::lower_bound(distinct.begin(), distinct.end(), nearest[j].index) - distinct.begin();
+    out[j] = evaluate(fits[static_cast<std::size_t>(i)], queries[j], nearest[j].point);
+  });
+  return out;
+}
+
+LocalFit SurfaceNormal::Impl::fitCgal(const Points3& sheet_points) const {
   std::vector<Point> sheet;
   sheet.reserve(sheet_points.size());
   for (const auto& p : sheet_points) sheet.emplace_back(p.x(), p.y(), p.z());
-  // Jets over growing neighbourhoods; the first point is where the Monge form is computed.
-  struct Fit {
-    Eigen::Vector3d normal, origin, d1, d2;
-    double k1, k2, residual;
-    int k;
-  };
+  // Jets over growing neighbourhoods; the first point is where the Monge form is computed. The result is
+  // the Monge form's quadric z = (k1 x^2 + k2 y^2) / 2 in its principal frame.
   const auto fit = [&](const std::vector<Point>& pts, std::size_t use, std::vector<double>* residuals) {
     Monge monge;
     const Monge::Monge_form form = monge(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(use),
                                          static_cast<std::size_t>(config.jet_degree), 2);
-    const Eigen::Vector3d n = toEigen(form.normal_direction()).normalized();
-    const Eigen::Vector3d origin = toEigen(form.origin());
-    // Residuals: distances of the neighbours to the quadric z = (k1 x^2 + k2 y^2) / 2 of the Monge frame;
-    // the noise estimate divides by the degrees of freedom left (6 parameters per quadric).
-    const Eigen::Vector3d d1 = toEigen(form.maximal_principal_direction()), d2 = toEigen(form.minimal_principal_direction());
-    const double k1 = form.principal_curvatures(0), k2 = form.principal_curvatures(1);
+    LocalFit out;
+    out.frame = {toEigen(form.origin()), toEigen(form.maximal_principal_direction()),
+                 toEigen(form.minimal_principal_direction()), toEigen(form.normal_direction()).normalized(), 1.0};
+    out.c[3] = 0.5 * form.principal_curvatures(0);
+    out.c[5] = 0.5 * form.principal_curvatures(1);
+    // Residuals: distances of the neighbours to that quadric; the noise estimate divides by the degrees of
+    // freedom left (6 parameters per quadric).
     double sse = 0.0;
     for (std::size_t i = 0; i < use; ++i) {
-      const Eigen::Vector3d v = toEigen(pts[i]) - origin;
-      const double x = v.dot(d1), y = v.dot(d2), z = v.dot(n);
-      const double e = z - 0.5 * (k1 * x * x + k2 * y * y);
+      const Eigen::Vector3d v = toEigen(pts[i]) - out.frame.origin;
+      const double e = v.dot(out.frame.n) - quadricHeight(out.c, v.dot(out.frame.u), v.dot(out.frame.v));
       sse += e * e;
       if (residuals) residuals->push_back(std::abs(e));
     }
-    return Fit{n, origin, d1, d2, k1, k2, std::sqrt(sse / static_cast<double>(use - 6)), static_cast<int>(use)};
+    out.residual = std::sqrt(sse / static_cast<double>(use - 6));
+    out.k = static_cast<int>(use);
+    return out;
   };
   // Choosing k by a cheap quadric least-squares fit of each size (CGAL's jet is then fitted once).
   std::vector<std::pair<int, double>> trials;  // size, noise estimate
@@ -245,23 +289,15 @@ void SurfaceNormal::Impl::fitCgal(const Eigen::Vector3d& query, const Points3& s
     if (use < needed() || (!trials.empty() && trials.back().first == static_cast<int>(use))) continue;
     trials.push_back({static_cast<int>(use), quadricNoise(sheet, use)});
   }
-  const int chosen_k = choose(trials, query);
+  const int chosen_k = choose(trials, sheet_points.front());
   // CGAL's jet at that size, then one robust pass without the neighbours beyond 3 noise sigmas.
   std::vector<double> residuals;
-  Fit final_fit = fit(sheet, static_cast<std::size_t>(chosen_k), &residuals);
+  LocalFit final_fit = fit(sheet, static_cast<std::size_t>(chosen_k), &residuals);
   std::vector<Point> inliers{sheet.front()};
   for (std::size_t i = 1; i < residuals.size(); ++i)
     if (residuals[i] <= 3.0 * final_fit.residual) inliers.push_back(sheet[i]);
   if (inliers.size() >= needed() && inliers.size() < residuals.size()) final_fit = fit(inliers, inliers.size(), nullptr);
-  // The normal where the query projects onto the quadric, not at the fit's origin (the nearest scan point
-  // can be a spacing away): the gradient of z = (k1 x^2 + k2 y^2) / 2 at the query's (x, y).
-  const Eigen::Vector3d v = query - final_fit.origin;
-  const double x = v.dot(final_fit.d1), y = v.dot(final_fit.d2);
-  out.normal = (final_fit.normal - final_fit.k1 * x * final_fit.d1 - final_fit.k2 * y * final_fit.d2).normalized();
-  out.residual = final_fit.residual;
-  out.neighbours = final_fit.k;
-  out.projected = final_fit.origin + x * final_fit.d1 + y * final_fit.d2 +
-                  0.5 * (final_fit.k1 * x * x + final_fit.k2 * y * y) * final_fit.normal;
+  return final_fit;
 }
 
 SurfaceNormal::SurfaceNormal(const Points3& surface, const SurfaceNormalConfig& config) {
@@ -276,11 +312,10 @@ SurfaceNormal::SurfaceNormal(const Points3& surface, const SurfaceNormalConfig& 
 
 SurfaceNormal::~SurfaceNormal() = default;
 
-Eigen::Vector3d SurfaceNormal::normalAt(const Eigen::Vector3d& p) const { return impl_->one(p).normal; }
+Eigen::Vector3d SurfaceNormal::normalAt(const Eigen::Vector3d& p) const { return impl_->all({p}).front().normal; }
 
 std::vector<SurfaceEstimate> SurfaceNormal::estimate(const Points3& positions) const {
-  std::vector<SurfaceEstimate> out(positions.size());
-  parallelFor(positions.size(), impl_->config.num_threads, [&](std::size_t j) { out[j] = impl_->one(positions[j]); });
+  std::vector<SurfaceEstimate> out = impl_->all(positions);
   std::size_t worst = 0;
   for (std::size_t j = 0; j < out.size(); ++j)
     if ((out[j].nearest - positions[j]).norm() > (out[worst].nearest - positions[worst]).norm()) worst = j;
