@@ -43,6 +43,7 @@ add_library(spacecurve
   io/src/point_reader.cpp
   io/src/text_point_reader.cpp
   io/src/pcl_point_reader.cpp
+  io/src/pcd_fast_reader.cpp
   io/src/pcl_header_check.cpp
   io/src/pose_csv.cpp
   filters/src/merge_duplicates.cpp

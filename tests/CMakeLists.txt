@@ -20,6 +20,7 @@ spacecurve_test(test_common
 spacecurve_test(test_io
   io/test_text_point_reader.cpp
   io/test_pcl_point_reader.cpp
+  io/test_pcd_fast_reader.cpp
   io/test_atomic_file.cpp
   io/test_pose_csv.cpp)
 spacecurve_test(test_filters

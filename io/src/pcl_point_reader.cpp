@@ -8,6 +8,7 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/point_reader.h"
+#include "pcd_fast_reader.h"
 #include "pcl_header_check.h"
 
 namespace spacecurve::io {
@@ -78,6 +79,7 @@ PointSet readPclPoints(const std::string& path) {
   if (is_ply) {
     detail::checkPlyHeader(path);
   } else {
+    if (auto fast = detail::readPcdFast(path)) return std::move(*fast);  // the common files, at memory speed
     detail::checkPcdHeader(path);
   }
   int status = -1;

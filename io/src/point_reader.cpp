@@ -33,10 +33,12 @@ void checkReadable(const std::string& path) {
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  std::error_code ec;
+  std::string text(static_cast<std::size_t>(std::filesystem::file_size(path, ec)), '\0');  // one read, no stream copy
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
   if (in.bad()) throw InputError(path, 0, 0, "read error");
-  return buffer.str();
+  return text;
 }
 
 }  // namespace

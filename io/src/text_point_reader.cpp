@@ -6,9 +6,11 @@
 #include <cmath>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/parallel.h"
 #include "spacecurve/io/point_reader.h"
 
 namespace spacecurve::io {
@@ -177,6 +179,46 @@ void checkText(std::string_view text, const std::string& name) {
   }
 }
 
+// The fast path of one data row: the selected fields parsed in place (no allocation) into `out` (three
+// per group). False when anything is off (field count, a selected field that is not a finite number):
+// the caller then takes the general path, which reports the error exactly.
+bool fastRow(std::string_view line, Delimiter delimiter, std::size_t field_count, const std::vector<int>& target,
+             double* out) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  const char sep = delimiter == Delimiter::kComma ? ',' : ';';
+  std::size_t field = 0;
+  while (true) {
+    const char* a = p;
+    const char* b = p;
+    if (delimiter == Delimiter::kWhitespace) {
+      while (a < end && isBlank(*a)) ++a;
+      if (a == end) break;
+      b = a;
+      while (b < end && !isBlank(*b)) ++b;
+      p = b;
+    } else {
+      while (b < end && *b != sep) ++b;
+      p = b;
+      while (a < b && isBlank(*a)) ++a;
+      while (b > a && isBlank(b[-1])) --b;
+    }
+    if (field >= field_count) return false;
+    const int t = target[field++];
+    if (t >= 0) {
+      if (a < b && *a == '+') ++a;
+      if (a == b) return false;
+      const auto [stop, ec] = std::from_chars(a, b, out[t]);
+      if (ec != std::errc() || stop != b || !std::isfinite(out[t])) return false;
+    }
+    if (delimiter != Delimiter::kWhitespace) {
+      if (p == end) break;
+      ++p;  // past the separator
+    }
+  }
+  return field == field_count;
+}
+
 }  // namespace
 
 PointSet parseTextPoints(std::string_view text, const std::string& name, const ReadOptions& options) {
@@ -219,9 +261,20 @@ PointSet parseTextPoints(std::string_view text, const std::string& name, const R
   PointSet set;
   set.source = name;
   set.group_count = selection.size();
-  std::vector<Points3> groups(selection.size());
-  for (std::size_t l = has_header ? 1 : 0; l < lines.size(); ++l) {
-    const Line& line = lines[l];
+  // Every row parsed into its slot, rows in parallel; a row the fast path does not take goes through the
+  // general path, which throws the error of the earliest bad row (parallelFor rethrows the smallest).
+  const std::size_t first_row = has_header ? 1 : 0, rows = lines.size() - first_row;
+  std::vector<Points3> groups(selection.size(), Points3(rows));
+  std::vector<int> target(field_count, -1);  // field -> 3 * group + axis, or -1
+  bool fast = true;
+  for (std::size_t g = 0; g < selection.size(); ++g)
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      int& t = target[selection[g][axis]];
+      if (t >= 0) fast = false;  // one field used twice (--columns 0,0,1): general path only
+      t = static_cast<int>(3 * g + axis);
+    }
+  const auto generalRow = [&](std::size_t row) {
+    const Line& line = lines[first_row + row];
     const std::vector<Field> fields = split(line.text, delimiter);
     if (fields.size() != field_count)
       throw InputError(name, line.number, 1,
@@ -239,14 +292,28 @@ PointSet parseTextPoints(std::string_view text, const std::string& name, const R
           throw InputError(name, line.number, f.column,
                            "'" + std::string(f.text) + "' is not finite; expected a finite " + axis_name);
       }
-      groups[g].push_back(p);
+      groups[g][row] = p;
     }
-  }
+  };
+  parallelFor(rows, 0, [&](std::size_t row) {
+    double values[3 * 16];
+    if (fast && selection.size() <= 16 && fastRow(lines[first_row + row].text, delimiter, field_count, target, values)) {
+      for (std::size_t g = 0; g < selection.size(); ++g)
+        groups[g][row] = Eigen::Vector3d(values[3 * g], values[3 * g + 1], values[3 * g + 2]);
+    } else {
+      generalRow(row);
+    }
+  });
   if (groups.front().empty())
     throw InputError(name, 0, 0, "header only, no data rows; expected rows of x,y,z numbers");
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    set.points.insert(set.points.end(), groups[g].begin(), groups[g].end());
-    set.group.insert(set.group.end(), groups[g].size(), g);
+  if (groups.size() == 1) {
+    set.points = std::move(groups.front());
+    set.group.assign(set.points.size(), 0);
+  } else {
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      set.points.insert(set.points.end(), groups[g].begin(), groups[g].end());
+      set.group.insert(set.group.end(), groups[g].size(), g);
+    }
   }
   return set;
 }

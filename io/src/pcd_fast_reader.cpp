@@ -1,0 +1,238 @@
+// Fast PCD path: mmap, header parsed by hand, binary rows copied field by field, ascii rows parsed with
+// std::from_chars (float fields as float, as PCL does), rows in parallel.
+#include "pcd_fast_reader.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <string_view>
+#include <vector>
+
+#include "spacecurve/common/parallel.h"
+
+namespace spacecurve::io::detail {
+namespace {
+
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+      void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      if (p != MAP_FAILED) {
+        data_ = static_cast<const char*>(p);
+        size_ = static_cast<std::size_t>(st.st_size);
+      }
+    }
+    ::close(fd);
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(const_cast<char*>(data_), size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  std::string_view text() const { return {data_ ? data_ : "", size_}; }
+
+ private:
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+std::vector<std::string_view> tokens(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && blank(line[i])) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !blank(line[i])) ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+bool count(std::string_view t, std::uint64_t& v) {
+  if (t.empty() || t.size() > 12) return false;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  return ec == std::errc() && end == t.data() + t.size();
+}
+
+// One coordinate token as PCL reads it: "nan" in any case is NaN; float fields parse as float.
+bool coordinate(std::string_view t, bool is_float, double& v) {
+  if (t.size() == 3 && (t[0] == 'n' || t[0] == 'N') && (t[1] == 'a' || t[1] == 'A') && (t[2] == 'n' || t[2] == 'N')) {
+    v = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  const char* a = t.data();
+  const char* b = a + t.size();
+  if (a < b && *a == '+') ++a;
+  if (is_float) {
+    float f = 0;
+    const auto [end, ec] = std::from_chars(a, b, f);
+    v = f;
+    return ec == std::errc() && end == b;
+  }
+  const auto [end, ec] = std::from_chars(a, b, v);
+  return ec == std::errc() && end == b;
+}
+
+struct Axis {
+  std::size_t offset = 0;  // bytes into a binary row
+  std::size_t token = 0;   // token index in an ascii row
+  bool is_float = true;
+};
+
+}  // namespace
+
+std::optional<PointSet> readPcdFast(const std::string& path) {
+  const MappedFile file(path);
+  const std::string_view text = file.text();
+  if (text.empty()) return std::nullopt;
+  // Header: keyword lines up to DATA.
+  std::map<std::string_view, std::vector<std::string_view>> keys;
+  std::size_t pos = 0;
+  static const std::vector<std::string_view> kKeywords{"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
+                                                       "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  for (int lines = 0; keys.count("DATA") == 0; ++lines) {
+    if (pos >= text.size() || lines > 1000) return std::nullopt;
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) return std::nullopt;
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    if (line.empty() || line[0] == '#') continue;
+    const auto t = tokens(line);
+    if (t.empty()) continue;
+    if (std::find(kKeywords.begin(), kKeywords.end(), t[0]) == kKeywords.end() || keys.count(t[0])) return std::nullopt;
+    keys[t[0]] = std::vector<std::string_view>(t.begin() + 1, t.end());
+  }
+  for (const char* required : {"FIELDS", "SIZE", "TYPE", "WIDTH"})
+    if (keys.count(required) == 0) return std::nullopt;
+  const auto& names = keys["FIELDS"];
+  const std::size_t fields = names.size();
+  std::vector<std::string_view> counts = keys.count("COUNT") ? keys["COUNT"] : std::vector<std::string_view>(fields, "1");
+  if (fields == 0 || keys["SIZE"].size() != fields || keys["TYPE"].size() != fields || counts.size() != fields) return std::nullopt;
+  std::uint64_t step = 0, tokens_per_row = 0;
+  Axis axes[3];
+  bool found[3] = {false, false, false};
+  for (std::size_t f = 0; f < fields; ++f) {
+    std::uint64_t size = 0, n = 0;
+    const std::string_view type = keys["TYPE"][f];
+    if (!count(keys["SIZE"][f], size) || (size != 1 && size != 2 && size != 4 && size != 8)) return std::nullopt;
+    if (type != "F" && type != "I" && type != "U") return std::nullopt;
+    if (!count(counts[f], n) || n == 0 || n > (1u << 20)) return std::nullopt;
+    for (int a = 0; a < 3; ++a)
+      if (!found[a] && names[f] == std::string_view("xyz" + a, 1)) {
+        if (type != "F" || (size != 4 && size != 8) || n != 1) return std::nullopt;
+        axes[a] = {static_cast<std::size_t>(step), static_cast<std::size_t>(tokens_per_row), size == 4};
+        found[a] = true;
+      }
+    step += size * n;
+    tokens_per_row += n;
+  }
+  if (!found[0] || !found[1] || !found[2]) return std::nullopt;
+  std::uint64_t width = 0, height = 1;
+  if (keys["WIDTH"].size() != 1 || !count(keys["WIDTH"][0], width)) return std::nullopt;
+  if (keys.count("HEIGHT") && (keys["HEIGHT"].size() != 1 || !count(keys["HEIGHT"][0], height))) return std::nullopt;
+  if (width == 0 || height == 0 || width > (1ull << 36) / height) return std::nullopt;
+  const std::uint64_t points = width * height;
+  if (keys.count("POINTS")) {
+    std::uint64_t stated = 0;
+    if (keys["POINTS"].size() != 1 || !count(keys["POINTS"][0], stated) || stated != points) return std::nullopt;
+  }
+  std::optional<Eigen::Vector3d> viewpoint;
+  if (keys.count("VIEWPOINT")) {
+    const auto& v = keys["VIEWPOINT"];
+    if (v.size() != 7) return std::nullopt;
+    Eigen::Vector3d origin;
+    for (int a = 0; a < 3; ++a)
+      if (!coordinate(v[static_cast<std::size_t>(a)], true, origin[a]) || !std::isfinite(origin[a])) return std::nullopt;
+    if (origin.squaredNorm() > 0) viewpoint = origin;
+  }
+  const auto& data = keys["DATA"];
+  if (data.size() != 1) return std::nullopt;
+
+  const std::size_t n = static_cast<std::size_t>(points);
+  Points3 raw(n);
+  if (data[0] == "binary") {
+    if (text.size() - pos < points * step) return std::nullopt;
+    const char* body = text.data() + pos;
+    parallelFor(n, 0, [&](std::size_t i) {
+      const char* row = body + i * step;
+      for (int a = 0; a < 3; ++a) {
+        if (axes[a].is_float) {
+          float f;
+          std::memcpy(&f, row + axes[a].offset, sizeof f);
+          raw[i][a] = f;
+        } else {
+          std::memcpy(&raw[i][a], row + axes[a].offset, sizeof(double));
+        }
+      }
+    });
+  } else if (data[0] == "ascii") {
+    std::vector<std::string_view> rows;
+    rows.reserve(n);
+    while (rows.size() < n && pos < text.size()) {
+      std::size_t end = text.find('\n', pos);
+      if (end == std::string_view::npos) end = text.size();
+      const std::string_view line = text.substr(pos, end - pos);
+      pos = end + 1;
+      std::size_t first = 0;
+      while (first < line.size() && blank(line[first])) ++first;
+      if (first == line.size()) continue;      // blank lines are skipped, as PCL does
+      if (line[first] == '#') return std::nullopt;  // leave anything unusual to PCL
+      rows.push_back(line.substr(first));
+    }
+    if (rows.size() < n) return std::nullopt;
+    std::atomic<bool> bad{false};
+    parallelFor(n, 0, [&](std::size_t i) {
+      const std::string_view line = rows[i];
+      std::size_t k = 0, at = 0;
+      int done = 0;
+      while (at < line.size()) {
+        while (at < line.size() && blank(line[at])) ++at;
+        if (at == line.size()) break;
+        const std::size_t start = at;
+        while (at < line.size() && !blank(line[at])) ++at;
+        for (int a = 0; a < 3; ++a)
+          if (axes[a].token == k) {
+            if (!coordinate(line.substr(start, at - start), axes[a].is_float, raw[i][a])) bad = true;
+            ++done;
+          }
+        ++k;
+      }
+      if (k != tokens_per_row || done != 3) bad = true;
+    });
+    if (bad) return std::nullopt;
+  } else {
+    return std::nullopt;  // binary_compressed: PCL
+  }
+  PointSet set;
+  set.source = path;
+  set.viewpoint = viewpoint;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!raw[i].allFinite()) continue;
+    if (kept != i) raw[kept] = raw[i];
+    ++kept;
+  }
+  if (kept == 0) return std::nullopt;  // the PCL path reports "no finite points"
+  set.nan_dropped = n - kept;
+  raw.resize(kept);
+  set.points = std::move(raw);
+  set.group.assign(set.points.size(), 0);
+  return set;
+}
+
+}  // namespace spacecurve::io::detail
