@@ -46,8 +46,18 @@ Scored scoreCircle(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d&
   Scored s;
   s.score = 0.0;
   const double t2 = threshold * threshold;
+  // Points clearly outside the ring radius +- threshold are outliers without a square root: the band is
+  // widened by a relative 1e-9, so every point near its edges still takes the exact test below.
+  const double outer = (radius + threshold) * (radius + threshold) * (1.0 + 1e-9);
+  const double inner = radius > threshold ? (radius - threshold) * (radius - threshold) * (1.0 - 1e-9) : -1.0;
   for (const auto& p : q) {
-    const double e = (p - centre).norm() - radius;
+    const double d2 = (p - centre).squaredNorm();
+    if (d2 > outer || d2 < inner) {
+      s.score += t2;
+      if (s.score > bound) return {std::numeric_limits<double>::infinity(), 0};
+      continue;
+    }
+    const double e = std::sqrt(d2) - radius;
     const double e2 = e * e;
     if (e2 <= t2) {
       s.score += e2;
