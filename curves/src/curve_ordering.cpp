@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <limits>
 #include <numeric>
@@ -9,9 +10,11 @@
 #include <tuple>
 
 #include <Eigen/Geometry>
+#include <parallel/algorithm>
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/kd_tree.h"
+#include "spacecurve/common/parallel.h"
 #include "spacecurve/common/statistics.h"
 
 namespace spacecurve::curves {
@@ -24,16 +27,63 @@ struct Edge {
 
 
 
+// Indices of `points` sorted by the Morton code of their cell in a 2^21 grid over the bounding box.
+std::vector<std::size_t> mortonOrder(const Points3& points) {
+  Eigen::Vector3d lo = points.front(), hi = points.front();
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double scale = 2097151.0 / std::max((hi - lo).maxCoeff(), 1e-300);
+  const auto spread = [](std::uint64_t v) {  // 21 bits -> every third of 63
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffull;
+    v = (v | v << 16) & 0x1f0000ff0000ffull;
+    v = (v | v << 8) & 0x100f00f00f00f00full;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+    v = (v | v << 2) & 0x1249249249249249ull;
+    return v;
+  };
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(points.size());
+  parallelFor(points.size(), 0, [&](std::size_t i) {
+    const Eigen::Vector3d c = (points[i] - lo) * scale;
+    keyed[i] = {spread(static_cast<std::uint64_t>(c.x())) | spread(static_cast<std::uint64_t>(c.y())) << 1 |
+                    spread(static_cast<std::uint64_t>(c.z())) << 2,
+                i};
+  });
+  __gnu_parallel::sort(keyed.begin(), keyed.end());
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = keyed[j].second;
+  return order;
+}
+
 // Minimum spanning forest of the k-nearest-neighbour graph.
 std::vector<Edge> spanningForest(const Points3& points, int k) {
-  const KdTree3 tree(points);
+  // The tree and its queries work on a copy in Morton (Z-curve) order: shuffled input then stays cache
+  // friendly. Edges are stated in the caller's indices, so the result does not depend on the copy.
+  const std::vector<std::size_t> perm = mortonOrder(points);
+  Points3 sorted(points.size());
+  for (std::size_t j = 0; j < perm.size(); ++j) sorted[j] = points[perm[j]];
+  const KdTree3 tree(sorted);
+  // The queries in parallel, each point's edges in its own slots (k per point, unused ones marked), so
+  // the edge list is the same for any thread count; then one parallel sort on a total order.
+  const std::size_t per = static_cast<std::size_t>(k), none = std::numeric_limits<std::size_t>::max();
+  std::vector<Edge> slots(points.size() * per, Edge{none, none, 0.0});
+  parallelFor(points.size(), 0, [&](std::size_t j) {
+    std::size_t used = 0;
+    const std::size_t i = perm[j];
+    for (const auto& n : tree.nearest(sorted[j], per + 1)) {
+      const std::size_t other = perm[n.index];
+      if (other == i || used == per) continue;
+      slots[j * per + used++] = other > i ? Edge{i, other, n.distance} : Edge{other, i, n.distance};
+    }
+  });
   std::vector<Edge> edges;
-  edges.reserve(points.size() * static_cast<std::size_t>(k));
-  for (std::size_t i = 0; i < points.size(); ++i)
-    for (const auto& n : tree.nearest(points[i], static_cast<std::size_t>(k) + 1))
-      if (n.index > i) edges.push_back({i, n.index, n.distance});
-      else if (n.index < i) edges.push_back({n.index, i, n.distance});
-  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+  edges.reserve(slots.size());
+  for (const Edge& e : slots)
+    if (e.a != none) edges.push_back(e);
+  std::vector<Edge>().swap(slots);
+  __gnu_parallel::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
     return std::tie(x.length, x.a, x.b) < std::tie(y.length, y.a, y.b);
   });
   edges.erase(std::unique(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.a == y.a && x.b == y.b; }),
