@@ -4,13 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <string>
 #include <tuple>
 
 #include <Eigen/Geometry>
-#include <parallel/algorithm>
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/kd_tree.h"
@@ -51,7 +51,7 @@ std::vector<std::size_t> mortonOrder(const Points3& points) {
                     spread(static_cast<std::uint64_t>(c.z())) << 2,
                 i};
   });
-  __gnu_parallel::sort(keyed.begin(), keyed.end());
+  parallelSort(keyed.begin(), keyed.end(), std::less<>());
   std::vector<std::size_t> order(points.size());
   for (std::size_t j = 0; j < order.size(); ++j) order[j] = keyed[j].second;
   return order;
@@ -83,7 +83,7 @@ std::vector<Edge> spanningForest(const Points3& points, int k) {
   for (const Edge& e : slots)
     if (e.a != none) edges.push_back(e);
   std::vector<Edge>().swap(slots);
-  __gnu_parallel::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+  parallelSort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
     return std::tie(x.length, x.a, x.b) < std::tie(y.length, y.a, y.b);
   });
   edges.erase(std::unique(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.a == y.a && x.b == y.b; }),

@@ -2,6 +2,8 @@
 #include <numeric>
 #include <random>
 
+#include <omp.h>
+
 #include <gtest/gtest.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -125,6 +127,31 @@ TEST(CurveOrdering, EveryPointGivenTwiceIsStillOneCurve) {
   const CurveOrderingResult r = orderAlongCurve(points);
   EXPECT_EQ(r.curve_sizes, (std::vector<std::size_t>{20}));
   EXPECT_FALSE(r.order.closed);
+}
+
+TEST(CurveOrdering, DenseShuffledSeamIdenticalForOneAndTwoThreadsAndInTrueOrder) {
+  // 30,000 samples of an open wavy seam (enough for the parallel k-NN and the parallel edge sort).
+  Points3 truth;
+  for (int i = 0; i < 30000; ++i) {
+    const double t = M_PI * i / 29999.0;
+    truth.emplace_back(50 * std::cos(t), 50 * std::sin(t), 10 * std::sin(2 * t));
+  }
+  std::vector<std::size_t> truth_index;
+  const Points3 points = shuffledNoisy(truth, 0.2 * (truth[1] - truth[0]).norm(), 11, truth_index);
+  CurveOrderingConfig config;
+  config.axis = Axis::z();
+  omp_set_num_threads(1);
+  const CurveOrderingResult one = orderAlongCurve(points, config);
+  omp_set_num_threads(2);
+  const CurveOrderingResult two = orderAlongCurve(points, config);
+  EXPECT_EQ(one.order.order, two.order.order);
+  EXPECT_EQ(one.parameter, two.parameter);
+  // Against the truth: positions along the seam increase, apart from swaps of neighbours within the noise.
+  const std::vector<std::size_t> along = asTruth(two, truth_index);
+  ASSERT_EQ(along.size(), truth.size());
+  std::size_t far_off = 0;
+  for (std::size_t j = 0; j < along.size(); ++j) far_off += std::abs(static_cast<long>(along[j]) - static_cast<long>(j)) > 5;
+  EXPECT_EQ(far_off, 0u);
 }
 
 TEST(CurveOrdering, RejectsCoincidentAndTooFewPoints) {

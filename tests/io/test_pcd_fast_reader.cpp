@@ -7,6 +7,8 @@
 #include <limits>
 #include <random>
 
+#include <omp.h>
+
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
@@ -73,6 +75,9 @@ TEST_F(PcdFastReader, AgreesWithPclOnAsciiAndBinaryWithOtherFieldsHolesAndAViewp
     EXPECT_EQ(*fast->viewpoint, Eigen::Vector3d(1, 2, 3));
     const PointSet through = readPoints(path(name));  // readPoints takes the same path
     EXPECT_EQ(through.points, fast->points);
+    omp_set_num_threads(1);  // rows are parsed in parallel: the same with one thread
+    EXPECT_EQ(detail::readPcdFast(path(name))->points, fast->points);
+    omp_set_num_threads(2);
   }
 }
 

@@ -1,3 +1,7 @@
+#include <omp.h>
+
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "spacecurve/common/error.h"
@@ -86,6 +90,39 @@ TEST(PointReader, RejectsMissingFilesFoldersAndUnknownExtensions) {
   EXPECT_THROW(readPoints("/nonexistent/file.csv"), InputError);
   EXPECT_THROW(readPoints(SPACECURVE_SAMPLES_DIR), InputError);
   EXPECT_THROW(readPoints(std::string(SPACECURVE_SAMPLES_DIR) + "/README.md"), InputError);
+}
+
+TEST(TextPointReader, LargeFilesParsedInParallelGiveTheSameValuesAndTheEarliestError) {
+  // 50,000 rows with known values (i, -i / 4, 2.5 i), csv and whitespace, read with 1 and 2 threads.
+  std::string csv = "x,y,z\n", xyz;
+  for (int i = 0; i < 50000; ++i) {
+    csv += std::to_string(i) + ", " + std::to_string(-i / 4.0) + "," + std::to_string(2.5 * i) + "\n";
+    xyz += std::to_string(i) + "\t" + std::to_string(-i / 4.0) + "  " + std::to_string(2.5 * i) + "\r\n";
+  }
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    for (const std::string* text : {&csv, &xyz}) {
+      const PointSet set = parseTextPoints(*text, "big", {});
+      ASSERT_EQ(set.points.size(), 50000u);
+      for (int i = 0; i < 50000; i += 997) EXPECT_EQ(set.points[static_cast<std::size_t>(i)], Eigen::Vector3d(i, -i / 4.0, 2.5 * i));
+    }
+    // Two bad rows: the error names the earlier one, whichever thread meets it first.
+    std::string bad = xyz;
+    const auto line_start = [&](int line) {  // 1-based line number -> offset
+      std::size_t at = 0;
+      for (int l = 1; l < line; ++l) at = bad.find('\n', at) + 1;
+      return at;
+    };
+    bad.replace(line_start(45001), 1, "q");
+    bad.replace(line_start(4001), 1, "w");
+    try {
+      parseTextPoints(bad, "big.xyz", {});
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 4001u) << e.what();
+    }
+  }
+  omp_set_num_threads(2);
 }
 
 }  // namespace

@@ -40,3 +40,40 @@ Args parseArgs(int argc, char** argv, Args defaults, Extra&& extra) {
 }
 
 }  // namespace spacecurve::bench
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace spacecurve::bench {
+
+/// Least-squares slope of log(seconds) against log(size): the measured growth exponent.
+inline double growthExponent(const std::vector<std::pair<double, double>>& size_seconds) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(size_seconds.size());
+  for (const auto& [size, seconds] : size_seconds) {
+    const double x = std::log(size), y = std::log(std::max(seconds, 1e-9));
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  const double d = n * sxx - sx * sx;
+  return d > 0 ? (n * sxy - sx * sy) / d : 0.0;
+}
+
+/// Collects (size, median seconds) per method and prints one growth line per method at the end.
+struct Growth {
+  std::map<std::string, std::vector<std::pair<double, double>>> rows;
+  void add(const std::string& method, double size, double seconds) {
+    if (seconds > 0) rows[method].push_back({size, seconds});
+  }
+  void print() const {
+    std::printf("\n");
+    for (const auto& [method, points] : rows)
+      if (points.size() >= 2) std::printf("growth exponent (least-squares slope of log time on log N, %zu sizes) %s: %.2f\n",
+                                          points.size(), method.c_str(), growthExponent(points));
+  }
+};
+
+}  // namespace spacecurve::bench

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
       spacecurve::bench::parseArgs(argc, argv, {{10000, 100000, 1000000}, 5, 2}, [](const std::string&, const std::string&) {});
   const std::vector<std::size_t>& sizes = args.sizes;
   const int repeat = args.repeat;
+  spacecurve::bench::Growth growth;
   std::printf("| samples | order s | smoothing spline s | sampling s | poses s | total s (median of %d) | poses |\n", repeat);
   std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::size_t n : sizes) {
@@ -85,6 +86,9 @@ int main(int argc, char** argv) {
     const Times& m = runs[runs.size() / 2];
     std::printf("| %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %zu |\n", n, m.order, m.spline, m.sample, m.poses, m.total, m.count);
     std::fflush(stdout);
+    growth.add("ordering", static_cast<double>(n), m.order);
+    growth.add("ordering + spline + sampling + poses", static_cast<double>(n), m.total);
   }
+  growth.print();
   return 0;
 }

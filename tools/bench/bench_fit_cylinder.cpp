@@ -164,6 +164,7 @@ int main(int argc, char** argv) {
       });
   const std::vector<std::size_t>& sizes = args.sizes;
   const int repeat = args.repeat, threads = args.threads;
+  spacecurve::bench::Growth growth;
   std::printf("| points | method | median s (of %d) | peak RSS MB | axis err deg | radius err | offset err | speed-up |\n",
               repeat);
   std::printf("|---:|---|---:|---:|---:|---:|---:|---:|\n");
@@ -175,6 +176,8 @@ int main(int argc, char** argv) {
     }
     const Outcome a = median(ours);
     const Outcome b = theirs.empty() ? Outcome{} : median(theirs);
+    growth.add("spacecurve", static_cast<double>(n), a.seconds);
+    if (!theirs.empty() && b.ok) growth.add("PCL", static_cast<double>(n), b.seconds);
     std::printf("| %zu | spacecurve | %.3f | %.0f | %.4f | %.4f | %.4f | %s |\n", n, a.seconds, a.peak_kb / 1024.0,
                 a.axis_deg, a.radius_err, a.offset_err,
                 theirs.empty() ? "" : (std::to_string(b.seconds / a.seconds).substr(0, 5) + "x").c_str());
@@ -184,5 +187,6 @@ int main(int argc, char** argv) {
                   b.ok ? std::to_string(b.radius_err).c_str() : "-", b.ok ? std::to_string(b.offset_err).c_str() : "-");
     std::fflush(stdout);
   }
+  growth.print();
   return 0;
 }

@@ -175,6 +175,7 @@ int main(int argc, char** argv) {
         if (name == "--formats") formats = value;
       });
   std::filesystem::create_directories(dir);
+  spacecurve::bench::Growth growth;
   std::printf("| points | file | MB | reader | median s (of %d) | MB/s | peak RSS MB | ratio to spacecurve |\n", args.repeat);
   std::printf("|---:|---|---:|---|---:|---:|---:|---:|\n");
   for (const std::size_t n : args.sizes) {
@@ -222,6 +223,7 @@ int main(int argc, char** argv) {
       for (auto& r : runs) med.push_back(spacecurve::bench::medianRun(r));
       for (std::size_t r = 0; r < c.readers.size(); ++r) {
         const Outcome& o = med[r];
+        growth.add(c.format + ", " + c.readers[r].first, static_cast<double>(n), o.seconds);
         const bool agrees = c.readers[r].first.rfind("memcpy", 0) == 0 ||
                             (o.points == med[0].points && std::abs(o.checksum - med[0].checksum) <= 1e-6 * (1 + std::abs(med[0].checksum)));
         std::printf("| %zu | %s | %.1f | %s%s | %.4f | %.0f | %.0f | %s |\n", n, c.format.c_str(), mb,
@@ -231,5 +233,6 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
+  growth.print();
   return 0;
 }

@@ -116,6 +116,7 @@ int main(int argc, char** argv) {
         if (name == "--only") only = value;  // quadric | jet | pcl48 | pcl384: one method (profiling)
       });
   const int threads = args.threads;
+  spacecurve::bench::Growth growth;
   std::printf("| surface points | queries | method | median s (of %d) | peak RSS MB | mean err deg | max err deg | speed-up vs PCL k=48 | vs PCL k=384 |\n",
               args.repeat);
   std::printf("|---:|---:|---|---:|---:|---:|---:|---:|---:|\n");
@@ -134,6 +135,7 @@ int main(int argc, char** argv) {
     const Outcome a = med(quadric), b = med(jet), c = med(pcl48), d = med(pcl384);
     const auto row = [&](const char* method, const Outcome& o) {
       if (!o.ok) return;
+      growth.add(method, static_cast<double>(n), o.seconds);
       std::printf("| %zu | %zu | %s | %.3f | %.0f | %.3f | %.3f | %.2fx | %.2fx |\n", n, queries, method, o.seconds,
                   o.peak_kb / 1024.0, o.mean_err, o.max_err, c.seconds / o.seconds, d.seconds / o.seconds);
     };
@@ -143,5 +145,6 @@ int main(int argc, char** argv) {
     row("PCL NormalEstimationOMP k=384", d);
     std::fflush(stdout);
   }
+  growth.print();
   return 0;
 }

@@ -70,4 +70,24 @@ void parallelFor(std::size_t n, int num_threads, F&& f) {
   if (first) std::rethrow_exception(first);
 }
 
+/// \brief Sorts `[begin, end)` by `less`, the two halves on two threads then merged. With a total order
+/// (or ties only between equal values) the result is the one of std::sort, for any thread count.
+template <class It, class Less>
+void parallelSort(It begin, It end, Less less, int num_threads = 0) {
+  const auto n = end - begin;
+  if (resolveThreads(num_threads) < 2 || n < (1 << 16)) {
+    std::sort(begin, end, less);
+    return;
+  }
+  const It mid = begin + n / 2;
+#pragma omp parallel sections num_threads(2)
+  {
+#pragma omp section
+    std::sort(begin, mid, less);
+#pragma omp section
+    std::sort(mid, end, less);
+  }
+  std::inplace_merge(begin, mid, end, less);
+}
+
 }  // namespace spacecurve
