@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "spacecurve/common/error.h"
+#include "surface_fit_options.h"
 #include "text_lists.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/point_reader.h"
@@ -64,6 +65,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
                   "A pose farther than this from the scan is an error; 0 = 2% of the scan's diagonal")
       ->check(CLI::NonNegativeNumber);
   addCylinderOptions(cmd, o.cylinder);
+  addSurfaceFitOption(cmd, o.config.surface_normals);
   return cmd;
 }
 

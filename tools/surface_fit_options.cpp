@@ -1,0 +1,17 @@
+#include "surface_fit_options.h"
+
+#include <map>
+#include <string>
+
+namespace spacecurve::tools {
+
+void addSurfaceFitOption(CLI::App* cmd, poses::SurfaceNormalConfig& config) {
+  static const std::map<std::string, poses::SurfaceFit> kFits{{"quadric", poses::SurfaceFit::kQuadric},
+                                                              {"cgal-jet", poses::SurfaceFit::kCgalJet}};
+  cmd->add_option("--surface-fit", config.fit,
+                  "Local surface fit of --surface-cloud: quadric (closed-form degree-2 jet, default) or cgal-jet "
+                  "(CGAL's Monge jet fitting; the same accuracy, several times slower)")
+      ->transform(CLI::CheckedTransformer(kFits, CLI::ignore_case));
+}
+
+}  // namespace spacecurve::tools
