@@ -8,6 +8,7 @@ PACKAGES=(
   libpcl-dev libeigen3-dev libnanoflann-dev libcgal-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev
+  hyperfine
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
