@@ -45,10 +45,12 @@ set(SPACECURVE_MODULES common io filters fitting curves poses planner render)
 add_library(spacecurve
   common/src/kd_tree.cpp
   common/src/progress_bar.cpp
+  common/src/point_grid.cpp
   io/src/atomic_file.cpp
   io/src/point_reader.cpp
   io/src/text_point_reader.cpp
   io/src/pcl_point_reader.cpp
+  io/src/pcd_fast_reader.cpp
   io/src/pcl_header_check.cpp
   io/src/pose_csv.cpp
   io/src/point_writer.cpp

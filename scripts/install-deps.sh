@@ -12,6 +12,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libyaml-cpp-dev
   libgtest-dev
   xvfb libgl1-mesa-dri libpng-dev
+  hyperfine
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -11,6 +11,7 @@
 #include "progress_options.h"
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/progress_bar.h"
+#include "surface_fit_options.h"
 #include "text_lists.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/point_reader.h"
@@ -75,6 +76,7 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   addClearanceOptions(cmd, o.clearance);
   addPlanPngOptions(cmd, o.png);
   addQuietFlag(cmd, o.quiet);
+  addSurfaceFitOption(cmd, o.config.surface_normals);
   return cmd;
 }
 
