@@ -15,8 +15,6 @@ function(spacecurve_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-spacecurve_test(test_common
-  common/test_point_grid.cpp)
 spacecurve_test(test_io
   io/test_text_point_reader.cpp
   io/test_pcl_point_reader.cpp
@@ -77,6 +75,7 @@ add_test(NAME package_consumer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
 spacecurve_test(test_common
+  common/test_point_grid.cpp
   common/test_progress_bar.cpp
   common/test_progress_cli.cpp)
 target_link_libraries(test_common PRIVATE util)  # openpty
