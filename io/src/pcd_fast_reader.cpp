@@ -221,6 +221,7 @@ std::optional<PointSet> readPcdFast(const std::string& path) {
   PointSet set;
   set.source = path;
   set.viewpoint = viewpoint;
+  set.single_precision = axes[0].is_float && axes[1].is_float && axes[2].is_float;
   std::size_t kept = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!raw[i].allFinite()) continue;

@@ -139,7 +139,9 @@ PointSet readPclPoints(const std::string& path, const ReadOptions& options) {
   if (is_ply) {
     detail::checkPlyHeader(path);
   } else {
-    if (auto fast = detail::readPcdFast(path)) return std::move(*fast);  // the common files, at memory speed
+    // The common files at memory speed; attributes (convert) go through PCL's reader.
+    if (!options.attributes)
+      if (auto fast = detail::readPcdFast(path)) return std::move(*fast);
     detail::checkPcdHeader(path);
   }
   int status = -1;
