@@ -8,6 +8,7 @@ PACKAGES=(
   libpcl-dev libeigen3-dev libnanoflann-dev libcgal-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev
+  clang-14 libclang-rt-14-dev libomp-14-dev util-linux
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

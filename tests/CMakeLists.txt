@@ -45,8 +45,11 @@ spacecurve_test(test_planner
   planner/test_seed_table1.cpp
   planner/test_robust_method.cpp
   planner/test_general_curves.cpp
-  planner/test_surface_method.cpp)
+  planner/test_surface_method.cpp
+  planner/test_fuzz_regressions.cpp)
 spacecurve_test(test_cli
-  cli/test_cli.cpp)
+  cli/test_cli.cpp
+  cli/test_bad_input_matrix.cpp
+  cli/test_determinism.cpp)
 add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)

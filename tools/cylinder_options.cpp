@@ -18,9 +18,9 @@ Eigen::Vector3d parseVector(const std::string& text, const std::string& what) {
       if (used != parts[static_cast<std::size_t>(k)].size()) throw std::invalid_argument("trailing");
     }
   } catch (const std::exception&) {
-    throw ConfigError(what + " '" + text + "': expected three numbers x,y,z");
+    throw ConfigError(what + ": '" + text + "' is not three numbers; expected x,y,z");
   }
-  if (!v.allFinite()) throw ConfigError(what + " '" + text + "': expected finite numbers");
+  if (!v.allFinite()) throw ConfigError(what + ": '" + text + "' is not finite; expected three finite numbers x,y,z");
   return v;
 }
 

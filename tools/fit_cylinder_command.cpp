@@ -50,17 +50,22 @@ void runFitCylinder(FitCylinderOptions& o) {
 
   o.planes.seed = config.seed;
   o.planes.num_threads = config.num_threads;
-  const fitting::PlaneRemovalResult planes = fitting::removeDominantPlanes(input.points, o.planes);
+  // Without plane removal the input is fitted in place: no index list, no copy (10^7 points are 240 MB).
+  fitting::PlaneRemovalResult planes;
   Points3 kept;
-  kept.reserve(planes.kept.size());
-  for (const std::size_t i : planes.kept) kept.push_back(input.points[i]);
-  const fitting::CylinderFitResult fit = fitting::fitCylinder(kept, nullptr, config);
+  if (o.planes.max_planes > 0) {
+    planes = fitting::removeDominantPlanes(input.points, o.planes);
+    kept.reserve(planes.kept.size());
+    for (const std::size_t i : planes.kept) kept.push_back(input.points[i]);
+  }
+  const Points3& fitted = o.planes.max_planes > 0 ? kept : input.points;
+  const fitting::CylinderFitResult fit = fitting::fitCylinder(fitted, nullptr, config);
   const fitting::CylinderModel& m = fit.model;
 
   nlohmann::ordered_json j = planner::cylinderJson(m);
   j["points"] = input.points.size();
   j["nan_dropped"] = input.nan_dropped;
-  j["points_fitted"] = kept.size();
+  j["points_fitted"] = fitted.size();
   j["planes_removed"] = nlohmann::ordered_json::array();
   for (const auto& p : planes.planes)
     j["planes_removed"].push_back({{"normal", vec(p.normal)}, {"offset", p.offset}, {"inliers", p.inliers}});
@@ -75,7 +80,7 @@ void runFitCylinder(FitCylinderOptions& o) {
         "axis point     {:.9g} {:.9g} {:.9g}\naxis direction {:.9g} {:.9g} {:.9g}\nradius         {:.9g}\n"
         "inliers        {} of {} (threshold {:.4g}, rms {:.4g})\ntilt from z    {:.4f} deg, offset {:.6g}\n",
         m.axis.point.x(), m.axis.point.y(), m.axis.point.z(), m.axis.direction.x(), m.axis.direction.y(),
-        m.axis.direction.z(), m.radius, m.inliers, kept.size(), m.threshold, m.rms, fitting::tiltFromZDegrees(m.axis),
+        m.axis.direction.z(), m.radius, m.inliers, fitted.size(), m.threshold, m.rms, fitting::tiltFromZDegrees(m.axis),
         fitting::offsetFromZ(m.axis));
   }
   if (o.output.empty()) {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <pcl/console/print.h>
 
+#include "error_line.h"
 #include "fit_cylinder_command.h"
 #include "plan_command.h"
 #include "spacecurve/common/error.h"
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "spacecurve: error: " << e.what() << " (see --help)\n";
+    std::cerr << spacecurve::tools::parseErrorLine(e) << "\n";
     return static_cast<int>(ExitCode::kUsage);
   }
   // PCL's readers print their own complaints; ours are clearer and come as one line.
@@ -37,10 +38,10 @@ int main(int argc, char** argv) {
     if (plan->parsed()) spacecurve::tools::runPlan(plan_options);
     if (fit->parsed()) spacecurve::tools::runFitCylinder(fit_options);
   } catch (const spacecurve::Error& e) {
-    std::cerr << "spacecurve: error: " << e.what() << "\n";
+    std::cerr << spacecurve::tools::errorLine(e, plan->parsed() ? plan_options.input : fit_options.input) << "\n";
     return static_cast<int>(e.exitCode());
   } catch (const std::exception& e) {
-    std::cerr << "spacecurve: internal error: " << e.what() << "\n";
+    std::cerr << "spacecurve: internal error: " << e.what() << "; expected no such error (please report it)\n";
     return static_cast<int>(ExitCode::kInternal);
   }
   return static_cast<int>(ExitCode::kOk);

@@ -90,7 +90,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
     if (e.length > 0.0) lengths.push_back(e.length);
   const double typical = median(lengths);
   if (!(typical > 0.0) && std::all_of(points.begin(), points.end(), [&](const auto& p) { return p == points[0]; }))
-    throw DegenerateError("all " + std::to_string(n) + " points are at the same place; they define no curve");
+    throw DegenerateError("all " + std::to_string(n) + " points are at the same place, they define no curve; expected points spread along a curve");
 
   // Separate curves: components of the forest without its too-long edges.
   DisjointSets sets(n);

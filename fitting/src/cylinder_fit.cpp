@@ -10,6 +10,7 @@
 
 #include "cylinder_hypotheses.h"
 #include "cylinder_refinement.h"
+#include "spacecurve/common/coordinate_range.h"
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/kd_tree.h"
 #include "spacecurve/common/parallel.h"
@@ -173,8 +174,8 @@ void CylinderFitConfig::validate() const {
   if (distance_threshold < 0.0) throw ConfigError("cylinder threshold must be >= 0 (0 = automatic)");
   if (radius_min < 0.0 || radius_max < 0.0) throw ConfigError("cylinder radius limits must be >= 0");
   if (radius_max > 0.0 && radius_max < radius_min)
-    throw ConfigError("cylinder radius-max " + std::to_string(radius_max) + " is below radius-min " +
-                      std::to_string(radius_min));
+    throw ConfigError("--radius-max: " + std::to_string(radius_max) + " is below --radius-min " +
+                      std::to_string(radius_min) + "; expected radius-max >= radius-min (or 0)");
   if (!(axis_prior_max_angle_deg > 0.0) || axis_prior_max_angle_deg > 90.0)
     throw ConfigError("axis prior max angle must be in (0, 90] degrees");
   if (axis_prior && !(axis_prior->norm() > 0.0)) throw ConfigError("axis prior direction is zero");
@@ -194,16 +195,17 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
   config.validate();
   const std::size_t n = points.size();
   if (n < kMinPoints)
-    throw DataError("a cylinder needs at least 6 points, got " + count(n));
+    throw DataError("a cylinder needs at least 6 points, got " + count(n) + "; expected 6 or more points");
   if (normals && normals->size() != n) throw ConfigError("normals must match the points one to one");
+  checkCoordinateRange(points);
 
   const Shape shape = shapeOf(points, sampleIndices(n, 100000, config.seed));
-  if (!(shape.diagonal > 0.0)) throw DegenerateError("all points are at the same place; no cylinder fits them");
+  if (!(shape.diagonal > 0.0)) throw DegenerateError("all points are at the same place, no cylinder fits them; expected points spread over a cylinder");
   const double coarse = config.distance_threshold > 0.0 ? config.distance_threshold : 0.01 * shape.diagonal;
   const double floor = 1e-9 * shape.diagonal;
   if (shape.spread[1] < 0.1 * coarse)
     throw DegenerateError("the points are collinear (spread " + std::to_string(shape.spread[1]) +
-                          " across their line); no cylinder axis can be recovered");
+                          " across their line), no cylinder axis can be recovered; expected points around a cylinder");
   const bool planar = shape.spread[2] < 0.1 * coarse;
 
   detail::HypothesisLimits limits{coarse, config.radius_min, config.radius_max > 0.0 ? config.radius_max : shape.diagonal,
@@ -297,22 +299,22 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
   if (model.inliers < needed) {
     if (planar)
       throw DegenerateError("the points lie on one plane but on no circle (best circle holds " +
-                            count(model.inliers) + " of " + count(n) + " points)");
+                            count(model.inliers) + " of " + count(n) + " points); expected points on a circle or around a cylinder");
     throw NoModelError("no cylinder found: best candidate has " + count(model.inliers) + " inliers of " + count(n) +
-                           " points, " + count(needed) + " needed (radius " + std::to_string(model.radius) + ")",
+                           " points (radius " + std::to_string(model.radius) + "); expected at least " + count(needed) + " on one cylinder",
                        model.inliers);
   }
   if (model.radius < limits.radius_min || model.radius > limits.radius_max)
     throw NoModelError("no cylinder found: the best fit has radius " + std::to_string(model.radius) +
                            ", outside [" + std::to_string(limits.radius_min) + ", " +
-                           std::to_string(limits.radius_max) + "]; best candidate has " + count(model.inliers) +
-                           " inliers",
+                           std::to_string(limits.radius_max) + "] with " + count(model.inliers) +
+                           " inliers; expected a radius within the limits",
                        model.inliers);
   if (config.axis_prior) {
     const double angle = std::acos(std::min(1.0, std::abs(model.axis.direction.dot(config.axis_prior->normalized()))));
     if (angle > config.axis_prior_max_angle_deg * M_PI / 180.0 + 1e-12)
       throw NoModelError("no cylinder found: the best fit's axis is " + std::to_string(angle * 180 / M_PI) +
-                             " degrees from the prior; best candidate has " + count(model.inliers) + " inliers",
+                             " degrees from the prior, with " + count(model.inliers) + " inliers; expected it within --prior-angle",
                          model.inliers);
   }
   return result;

@@ -74,7 +74,7 @@ void checkPcdHeader(const std::string& path) {
     line_of[t[0]] = number;
   }
   for (const char* required : {"FIELDS", "SIZE", "TYPE", "WIDTH"})
-    if (keys.count(required) == 0) throw InputError(path, 0, 0, std::string("PCD header has no ") + required + " line");
+    if (keys.count(required) == 0) throw InputError(path, 0, 0, std::string("PCD header has no ") + required + " line; expected FIELDS, SIZE, TYPE and WIDTH lines");
   const std::size_t fields = keys["FIELDS"].size();
   if (keys.count("COUNT") == 0) keys["COUNT"] = std::vector<std::string>(fields, "1");
   for (const char* list : {"SIZE", "TYPE", "COUNT"})
@@ -94,18 +94,18 @@ void checkPcdHeader(const std::string& path) {
   }
   std::uint64_t width = 0, height = 1, points = 0;
   if (keys["WIDTH"].size() != 1 || !toCount(keys["WIDTH"][0], width))
-    throw InputError(path, line_of["WIDTH"], 0, "WIDTH is not a count");
+    throw InputError(path, line_of["WIDTH"], 0, "WIDTH is not a count; expected one whole number");
   if (keys.count("HEIGHT") && (keys["HEIGHT"].size() != 1 || !toCount(keys["HEIGHT"][0], height)))
-    throw InputError(path, line_of["HEIGHT"], 0, "HEIGHT is not a count");
+    throw InputError(path, line_of["HEIGHT"], 0, "HEIGHT is not a count; expected one whole number");
   if (width > kMaxPoints || (height > 0 && width > kMaxPoints / height))
-    throw InputError(path, line_of["WIDTH"], 0, "WIDTH x HEIGHT is implausibly large");
+    throw InputError(path, line_of["WIDTH"], 0, "WIDTH x HEIGHT is implausibly large; expected at most 2^36 points");
   points = width * height;
   if (keys.count("POINTS")) {
     std::uint64_t stated = 0;
     if (keys["POINTS"].size() != 1 || !toCount(keys["POINTS"][0], stated))
-      throw InputError(path, line_of["POINTS"], 0, "POINTS is not a count");
+      throw InputError(path, line_of["POINTS"], 0, "POINTS is not a count; expected one whole number");
     if (stated != points)
-      throw InputError(path, line_of["POINTS"], 0, "POINTS " + std::to_string(stated) + " disagrees with WIDTH x HEIGHT = " + std::to_string(points));
+      throw InputError(path, line_of["POINTS"], 0, "POINTS " + std::to_string(stated) + " disagrees with WIDTH x HEIGHT = " + std::to_string(points) + "; expected the two to agree");
   }
   if (points == 0) throw InputError(path, line_of["WIDTH"], 0, "PCD holds no points; expected at least one");
   const std::string data = keys["DATA"].empty() ? "" : keys["DATA"][0];
@@ -113,20 +113,20 @@ void checkPcdHeader(const std::string& path) {
   if (data == "ascii") {
     const std::uint64_t lines = countDataLines(in, points);
     if (lines < points)
-      throw InputError(path, 0, 0, "truncated: header says " + std::to_string(points) + " points, file has " + std::to_string(lines) + " data lines");
+      throw InputError(path, 0, 0, "truncated: header says " + std::to_string(points) + " points, file has " + std::to_string(lines) + " data lines; expected one line per point");
   } else if (data == "binary") {
     const std::uint64_t have = remainingBytes(in, path);
     if (have < expected)
-      throw InputError(path, 0, 0, "truncated binary PCD: header says " + std::to_string(points) + " points (" + std::to_string(expected) + " bytes), file has " + std::to_string(have));
+      throw InputError(path, 0, 0, "truncated binary PCD: header says " + std::to_string(points) + " points (" + std::to_string(expected) + " bytes), file has " + std::to_string(have) + "; expected the whole data block");
   } else if (data == "binary_compressed") {
     std::uint32_t sizes[2] = {0, 0};
     const std::uint64_t have = remainingBytes(in, path);
     if (have < 8 || !in.read(reinterpret_cast<char*>(sizes), 8))
-      throw InputError(path, 0, 0, "truncated compressed PCD: no size words after the header");
+      throw InputError(path, 0, 0, "truncated compressed PCD: no size words after the header; expected compressed and uncompressed sizes");
     if (sizes[1] != expected)
       throw InputError(path, 0, 0, "compressed PCD unpacks to " + std::to_string(sizes[1]) + " bytes; header says " + std::to_string(expected));
     if (have - 8 < sizes[0])
-      throw InputError(path, 0, 0, "truncated compressed PCD: " + std::to_string(sizes[0]) + " compressed bytes stated, " + std::to_string(have - 8) + " present");
+      throw InputError(path, 0, 0, "truncated compressed PCD: " + std::to_string(sizes[0]) + " compressed bytes stated, " + std::to_string(have - 8) + " present; expected the whole compressed block");
   } else {
     throw InputError(path, line_of["DATA"], 0, "DATA '" + data + "'; expected ascii, binary or binary_compressed");
   }
@@ -151,7 +151,7 @@ void checkPlyHeader(const std::string& path) {
                                                  {"int", 4},   {"uint", 4},   {"int32", 4},   {"uint32", 4},
                                                  {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   while (true) {
-    if (!nextLine(in, line, number) || number > 10000) throw InputError(path, number, 0, "PLY header has no end_header");
+    if (!nextLine(in, line, number) || number > 10000) throw InputError(path, number, 0, "PLY header has no end_header; expected a header ending in end_header");
     const auto t = tokens(line);
     if (t.empty() || t[0] == "comment" || t[0] == "obj_info") continue;
     if (t[0] == "end_header") break;
@@ -166,7 +166,7 @@ void checkPlyHeader(const std::string& path) {
       e.name = t[1];
       elements.push_back(e);
     } else if (t[0] == "property") {
-      if (elements.empty()) throw InputError(path, number, 1, "property before any element");
+      if (elements.empty()) throw InputError(path, number, 1, "property before any element; expected an element line first");
       Element& e = elements.back();
       if (t.size() >= 2 && t[1] == "list") {
         e.has_list = true;
@@ -178,18 +178,18 @@ void checkPlyHeader(const std::string& path) {
         throw InputError(path, number, 1, "malformed property line; expected 'property TYPE NAME'");
       }
     } else {
-      throw InputError(path, number, 1, "'" + t[0].substr(0, 40) + "' is not a PLY header keyword");
+      throw InputError(path, number, 1, "'" + t[0].substr(0, 40) + "' is not a PLY header keyword; expected format, element, property, comment or end_header");
     }
   }
-  if (format.empty()) throw InputError(path, 0, 0, "PLY header has no format line");
+  if (format.empty()) throw InputError(path, 0, 0, "PLY header has no format line; expected format ascii|binary_little_endian|binary_big_endian 1.0");
   const auto vertex = std::find_if(elements.begin(), elements.end(), [](const Element& e) { return e.name == "vertex"; });
   if (vertex == elements.end() || vertex->count == 0)
     throw InputError(path, 0, 0, "PLY has no vertices (faces only?); expected an 'element vertex N' with N > 0");
   for (const char* axis : {"x", "y", "z"})
     if (std::find(vertex->properties.begin(), vertex->properties.end(), axis) == vertex->properties.end())
-      throw InputError(path, 0, 0, std::string("PLY vertices have no property '") + axis + "'");
+      throw InputError(path, 0, 0, std::string("PLY vertices have no property '") + axis + "'; expected x, y and z vertex properties");
   if (format == "ascii") {
-    if (countDataLines(in, vertex->count) < vertex->count) throw InputError(path, 0, 0, "truncated PLY: fewer vertex lines than the header says");
+    if (countDataLines(in, vertex->count) < vertex->count) throw InputError(path, 0, 0, "truncated PLY: fewer vertex lines than the header says; expected one line per vertex");
     return;
   }
   std::uint64_t needed = 0;  // bytes up to the end of the vertices, where every element before is fixed-size
@@ -199,7 +199,7 @@ void checkPlyHeader(const std::string& path) {
     if (e == vertex) break;
   }
   if (remainingBytes(in, path) < needed)
-    throw InputError(path, 0, 0, "truncated binary PLY: its vertices need " + std::to_string(needed) + " bytes");
+    throw InputError(path, 0, 0, "truncated binary PLY: its vertices need " + std::to_string(needed) + " bytes, the file is shorter; expected the whole vertex block");
 }
 
 }  // namespace spacecurve::io::detail

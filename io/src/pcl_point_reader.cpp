@@ -92,7 +92,7 @@ PointSet readPclPoints(const std::string& path) {
       status = reader.read(path, blob, origin, orientation, pcd_version);
     }
   } catch (const std::exception& e) {
-    throw InputError(path, 0, 0, std::string("PCL could not read it: ") + e.what());
+    throw InputError(path, 0, 0, std::string("PCL could not read it (") + e.what() + "); expected a well-formed file");
   }
   if (status < 0)
     throw InputError(path, 0, 0, is_ply ? "not a readable PLY file; expected a PLY with x,y,z vertices"

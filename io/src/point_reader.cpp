@@ -28,14 +28,14 @@ void checkReadable(const std::string& path) {
   if (!std::filesystem::is_regular_file(status))
     throw InputError(path, 0, 0, "is not a regular file; expected a point file");
   std::ifstream probe(path, std::ios::binary);
-  if (!probe) throw InputError(path, 0, 0, "cannot be opened for reading (permission denied?)");
+  if (!probe) throw InputError(path, 0, 0, "cannot be opened for reading (permission denied?); expected a readable point file");
 }
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, 0, "read error");
+  if (in.bad()) throw InputError(path, 0, 0, "read error; expected a readable point file");
   return buffer.str();
 }
 
@@ -50,7 +50,7 @@ PointSet readPoints(const std::string& path, const ReadOptions& options) {
   }
   if (ext == ".pcd" || ext == ".ply") {
     if (!options.columns.empty())
-      throw ConfigError("--columns applies to text files only; " + path + " is " + ext);
+      throw ConfigError("--columns: " + path + " is " + ext + "; expected --columns only with text files (.csv .txt .tsv .xyz)");
     return readPclPoints(path);
   }
   throw InputError(path, 0, 0,

@@ -122,7 +122,7 @@ std::string joined(const std::vector<std::string>& names) {
 Selection selectFromOptions(const std::vector<std::string>& columns, const std::vector<std::string>& header,
                             std::size_t field_count, const std::string& name) {
   if (columns.size() != 3)
-    throw ConfigError("--columns takes exactly three fields (x,y,z), got " + std::to_string(columns.size()));
+    throw ConfigError("--columns: got " + std::to_string(columns.size()) + " fields; expected exactly three (x,y,z)");
   std::array<std::size_t, 3> picked{};
   for (std::size_t axis = 0; axis < 3; ++axis) {
     std::size_t index = 0;
@@ -134,14 +134,14 @@ Selection selectFromOptions(const std::vector<std::string>& columns, const std::
       const auto it = std::find(header.begin(), header.end(), lower(c));
       if (it == header.end())
         throw InputError(name, 0, 0,
-                         "no field named '" + c + "'; the header has: " +
-                             (header.empty() ? std::string("no header") : joined(header)));
+                         "--columns: no field named '" + c + "'; expected one of the header's fields (" +
+                             (header.empty() ? std::string("the file has no header") : joined(header)) + ")");
       picked[axis] = static_cast<std::size_t>(it - header.begin());
     }
     if (picked[axis] >= field_count)
       throw InputError(name, 0, 0,
                        "--columns asks for column " + std::to_string(picked[axis]) + " but rows have " +
-                           std::to_string(field_count) + " fields (columns count from 0)");
+                           std::to_string(field_count) + " fields; expected 0-based columns below " + std::to_string(field_count));
   }
   return {picked};
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "spacecurve/common/coordinate_range.h"
 #include "spacecurve/common/error.h"
 #include "spacecurve/curves/curve_ordering.h"
 #include "spacecurve/curves/curve_sampler.h"
@@ -42,11 +43,11 @@ void PlannerConfig::validate() const {
   sampling.validate();
   if (smoothing < 0.0) throw ConfigError("smoothing must be >= 0 (0: interpolate)");
   if (max_angle_deg < 0.0 || max_angle_deg >= 180.0) throw ConfigError("max angle must be in [0, 180) degrees");
-  if (normalKind() == NormalKind::kSurface && !surface) throw ConfigError("--normal surface needs --surface-cloud");
+  if (normalKind() == NormalKind::kSurface && !surface) throw ConfigError("--normal surface: no scan given; expected --surface-cloud scan.pcd with it");
   if (normalKind() == NormalKind::kCylinder && method == Method::kPaper)
-    throw ConfigError("--normal cylinder needs the recovered axis of --method robust");
+    throw ConfigError("--normal cylinder: needs the recovered axis; expected --method robust with it");
   if (project_to_surface && normalKind() != NormalKind::kSurface)
-    throw ConfigError("--project-to-surface needs --normal surface");
+    throw ConfigError("--project-to-surface: no surface to project onto; expected --normal surface (--surface-cloud) with it");
   if (!(outliers.max_sigmas > 0.0)) throw ConfigError("outlier sigmas must be > 0");
   if (duplicates.radius < 0.0) throw ConfigError("merge radius must be >= 0 (0 = automatic)");
   if (!(duplicates.spacing_fraction > 0.0)) throw ConfigError("merge spacing fraction must be > 0");
@@ -68,6 +69,8 @@ Points3 pick(const Points3& points, const std::vector<std::size_t>& indices) {
 
 PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   config.validate();
+  checkCoordinateRange(input.points);
+  if (config.surface) checkCoordinateRange(*config.surface);
   PlanResult result;
   PlanReport& report = result.report;
   report.input = input.source;
@@ -131,7 +134,8 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     throw DataError("fewer than " + std::to_string(config.min_targets) + " distinct targets after cleaning (" +
                     std::to_string(merged.points.size()) + " of " + std::to_string(input.points.size()) +
                     " points left: " + std::to_string(report.outliers.size()) + " outliers, " +
-                    std::to_string(merged.merged) + " duplicates)");
+                    std::to_string(merged.merged) + " duplicates); expected at least " +
+                    std::to_string(config.min_targets) + " distinct targets");
 
   // Order: the paper by angle about z; kRobust along the curve (helices, seams), travel counter-clockwise
   // about the recovered axis.
@@ -162,7 +166,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     targets = pick(merged.points, order.order.order);
     parameter = order.parameter;
     if (targets.size() < config.min_targets)
-      throw DataError("the largest curve has " + std::to_string(targets.size()) + " targets, fewer than " +
+      throw DataError("the largest curve has " + std::to_string(targets.size()) + " targets; expected at least " +
                       std::to_string(config.min_targets));
   }
   result.targets = targets;

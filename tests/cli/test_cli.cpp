@@ -1,146 +1,12 @@
-// The command line as a user meets it: exit codes, one-line errors, nothing half-written, inputs untouched.
-#include <sys/wait.h>
-
+// The command line as a user meets it: the sample planned, the JSON of fit-cylinder, options that must
+// agree. The bad-input matrix is test_bad_input_matrix.cpp, determinism test_determinism.cpp.
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <random>
-#include <set>
-#include <sstream>
 
-#include <gtest/gtest.h>
+#include "cli/cli_run.h"
 
+namespace spacecurve::test {
 namespace {
-namespace fs = std::filesystem;
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CliRun {
-  int exit_code;
-  std::string out, err;
-};
-
-// Runs `spacecurve ARGS` in `dir`; stdout and stderr go to files outside it.
-CliRun runCli(const fs::path& dir, const std::string& args) {
-  const fs::path out = dir.parent_path() / (dir.filename().string() + ".stdout");
-  const fs::path err = dir.parent_path() / (dir.filename().string() + ".stderr");
-  const std::string command =
-      "cd '" + dir.string() + "' && '" SPACECURVE_CLI "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  CliRun run{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), readFile(out), readFile(err)};
-  fs::remove(out);
-  fs::remove(err);
-  return run;
-}
-
-std::set<std::string> entries(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) names.insert(e.path().lexically_relative(dir).string());
-  return names;
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spacecurve_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
-
-struct BadInput {
-  const char* name;
-  std::string content;  // written to in.csv; "<missing>" writes nothing, "<dir>" makes a folder
-  std::string args;     // after "plan"
-  int exit_code;
-  std::string message;
-};
-
-std::string garbage() {
-  std::string bytes(512, '\0');
-  std::mt19937 rng(4);
-  for (char& c : bytes) c = static_cast<char>(rng() & 0xff);
-  return bytes;
-}
-
-const std::vector<BadInput>& badInputs() {
-  static const std::vector<BadInput> cases = {
-      {"missing file", "<missing>", "in.csv -o out.csv --report r.json", 3, "in.csv: no such file"},
-      {"directory", "<dir>", "in.csv -o out.csv --report r.json", 3, "is a directory"},
-      {"empty file", "", "in.csv -o out.csv --report r.json", 3, "in.csv: file is empty"},
-      {"header only", "x,y,z\n", "in.csv -o out.csv --report r.json", 3, "header only"},
-      {"non-numeric field", "x,y,z\n1,2,3\n4,x5,6\n", "in.csv -o out.csv --report r.json", 3,
-       "in.csv:3:3: 'x5' is not a number"},
-      {"row with 2 columns", "1,2,3\n4,5\n", "in.csv -o out.csv --report r.json", 3,
-       "in.csv:2:1: found 2 fields; expected 3"},
-      {"NaN", "1,2,3\n1,nan,3\n", "in.csv -o out.csv --report r.json", 3, "in.csv:2:3: 'nan' is not finite"},
-      {"Inf", "1,2,3\n1,2,Inf\n", "in.csv -o out.csv --report r.json", 3, "in.csv:2:5: 'Inf' is not finite"},
-      {"binary garbage", garbage(), "in.csv -o out.csv --report r.json", 3, "binary data in a text file"},
-      {"fewer than 4 targets", "10,0,0\n10.001,0,0\n0,10,0\n-10,0,0\n-10,0.001,0\n",
-       "in.csv --method paper -o out.csv --report r.json", 4, "fewer than 4 distinct targets"},
-      {"robust: fewer than 6 points", "10,0,0\n0,10,0\n-10,0,0\n0,-10,0\n7,7,1\n", "in.csv -o out.csv", 4,
-       "a cylinder needs at least 6 points, got 5"},
-      {"fit-cylinder: collinear", "0,0,0\n1,1,1\n2,2,2\n3,3,3\n4,4,4\n5,5,5\n6,6,6\n", "<fit> in.csv --json", 7,
-       "collinear"},
-      {"fit-cylinder: flat, no circle", "0,0,0\n1,0,0\n2,0,0\n0,1,0\n1,1,0\n2,1,0\n0,2,0\n1,2,0\n2,2,0\n5,5,0\n",
-       "<fit> in.csv -o fit.json", 7, "on one plane but on no circle"},
-      {"fit-cylinder: radius range excludes all", "", "<fit> in.csv --radius-min 500 --radius-max 600 -o fit.json", 8,
-       "no cylinder found"},
-      {"fit-cylinder: radius-max below radius-min", "1,0,0\n", "<fit> in.csv --radius-min 5 --radius-max 1", 2,
-       "below radius-min"},
-      {"output folder missing", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o nope/out.csv", 5,
-       "folder 'nope' does not exist"},
-      {"report folder missing", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --report nope/r.json", 5,
-       "does not exist"},
-      {"report is the output", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --report ./out.csv", 5,
-       "--report is the same file as --output"},
-      {"output is the input", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o ./in.csv", 5, "is the input file"},
-      {"unknown option", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --bogus", 2, "bogus"},
-      {"subdivisions out of range", "1,0,0\n0,1,0\n-1,0,0\n0,-1,0\n", "in.csv -o out.csv --subdivisions 0", 2,
-       "subdivisions"},
-      {"unknown extension", "1,0,0\n", "in.dat -o out.csv", 3, "unknown extension '.dat'"},
-  };
-  return cases;
-}
-
-TEST_F(Cli, BadInputGivesOneLineANonZeroExitAndLeavesNothing) {
-  for (const BadInput& c : badInputs()) {
-    SCOPED_TRACE(c.name);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    const std::string file = c.args.find("in.dat") != std::string::npos ? "in.dat" : "in.csv";
-    if (std::string(c.name) == "fit-cylinder: radius range excludes all") {
-      std::ofstream wave(dir_ / file);  // a good cylinder of radius 45 that the limits exclude
-      for (int i = 0; i < 60; ++i)
-        wave << 45 * std::cos(i * 0.1047) << "," << 45 * std::sin(i * 0.1047) << "," << 20 * std::sin(3 * i * 0.1047) << "\n";
-    } else if (c.content == "<dir>") {
-      fs::create_directories(dir_ / file);
-    } else if (c.content != "<missing>") {
-      std::ofstream(dir_ / file, std::ios::binary) << c.content;
-    }
-    const auto before = entries(dir_);
-    const std::string content_before = fs::is_regular_file(dir_ / file) ? readFile(dir_ / file) : "";
-    const bool fit = c.args.rfind("<fit> ", 0) == 0;
-    const CliRun run = runCli(dir_, fit ? "fit-cylinder " + c.args.substr(6) : "plan " + c.args);
-    EXPECT_EQ(run.exit_code, c.exit_code) << run.err;
-    EXPECT_NE(run.err.find(c.message), std::string::npos) << run.err;
-    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-    EXPECT_EQ(run.err.rfind("spacecurve: error: ", 0), 0u) << run.err;
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_EQ(entries(dir_), before);  // no output, no temporary file
-    if (fs::is_regular_file(dir_ / file)) {
-      EXPECT_EQ(readFile(dir_ / file), content_before);
-    }
-  }
-}
 
 TEST_F(Cli, PlansTheSampleAndSaysWhereTheOutputsWent) {
   const std::string sample = std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv";
@@ -223,3 +89,4 @@ TEST_F(Cli, HelpHasAnExample) {
 }
 
 }  // namespace
+}  // namespace spacecurve::test

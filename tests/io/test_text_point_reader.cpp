@@ -52,14 +52,14 @@ TEST(TextPointReader, SelectsFieldsByNameOrIndex) {
 }
 
 TEST(TextPointReader, ErrorsNameLineAndColumn) {
-  EXPECT_EQ(errorOf("1,2,3\n4,abc,6\n"), "in.csv:2:3: 'abc' is not a number; expected a decimal y");
-  EXPECT_EQ(errorOf("x y z\n1 2 3\n4 5\n"), "in.csv:3:1: found 2 fields; expected 3 separated by white space");
-  EXPECT_EQ(errorOf("1,2,3\n1;2;3\n"), "in.csv:2:1: found 1 fields; expected 3 separated by ','");
-  EXPECT_EQ(errorOf("1,2,nan\n"), "in.csv:1:5: 'nan' is not finite; expected a finite z");
-  EXPECT_EQ(errorOf("1,2,3\n-inf,2,3\n"), "in.csv:2:1: '-inf' is not finite; expected a finite x");
-  EXPECT_EQ(errorOf("1,,3\n"), "in.csv:1:3: '' is not a number; expected a decimal y");
+  EXPECT_EQ(errorOf("1,2,3\n4,abc,6\n"), "in.csv:2: column 3: 'abc' is not a number; expected a decimal y");
+  EXPECT_EQ(errorOf("x y z\n1 2 3\n4 5\n"), "in.csv:3: column 1: found 2 fields; expected 3 separated by white space");
+  EXPECT_EQ(errorOf("1,2,3\n1;2;3\n"), "in.csv:2: column 1: found 1 fields; expected 3 separated by ','");
+  EXPECT_EQ(errorOf("1,2,nan\n"), "in.csv:1: column 5: 'nan' is not finite; expected a finite z");
+  EXPECT_EQ(errorOf("1,2,3\n-inf,2,3\n"), "in.csv:2: column 1: '-inf' is not finite; expected a finite x");
+  EXPECT_EQ(errorOf("1,,3\n"), "in.csv:1: column 3: '' is not a number; expected a decimal y");
   // Semicolons with decimal commas: named as numbers that do not parse, not as a column count.
-  EXPECT_EQ(errorOf("1,5;2,0;3,25\n"), "in.csv:1:1: '1,5' has a decimal comma; expected a decimal point (1.5)");
+  EXPECT_EQ(errorOf("1,5;2,0;3,25\n"), "in.csv:1: column 1: '1,5' has a decimal comma; expected a decimal point (1.5)");
 }
 
 TEST(TextPointReader, RejectsFilesThatHoldNoPoints) {

@@ -28,8 +28,8 @@ class Error : public std::runtime_error {
 };
 
 /// \brief A file that cannot be read, or text that is not what was expected.
-/// \details The message reads `file:line:column: what was found; what was expected` (line and column are
-/// 1-based; 0 means "the whole file").
+/// \details The message reads `file:line: column C: what was found; what was expected` (line and column are
+/// 1-based; a 0 leaves them out: line 0 means "the whole file"), the one format of every CLI error.
 class InputError : public Error {
  public:
   InputError(std::string file, std::size_t line, std::size_t column, const std::string& message)
@@ -44,8 +44,9 @@ class InputError : public Error {
                             const std::string& message) {
     std::string where = file;
     if (line > 0) where += ":" + std::to_string(line);
-    if (line > 0 && column > 0) where += ":" + std::to_string(column);
-    return where + ": " + message;
+    where += ": ";
+    if (line > 0 && column > 0) where += "column " + std::to_string(column) + ": ";
+    return where + message;
   }
   std::string file_;
   std::size_t line_;

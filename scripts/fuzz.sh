@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer target of build-asan/ (scripts/sanitize.sh builds them) for SECONDS each (default
+# 60), seeded from tests/fuzz/corpus/<target>/ (hand-made files and the regression inputs of every defect
+# found so far) plus the samples/ files its reader takes. Prints executions and time per target; fails on
+# any crash, timeout (-timeout=10 s per input), out-of-memory (-rss_limit_mb=2048) or sanitizer report.
+# Crash inputs are kept in build-asan/fuzz/artifacts/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+root="$(pwd)"
+work="$root/build-asan/fuzz"
+mkdir -p "$work/artifacts"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+declare -A samples=([text_reader]="samples/seed_table1.tsv" [pcd_reader]="samples/table_scene_mug_stereo_textured.pcd"
+                    [ply_reader]="" [planner]="")
+# The mug scan is 1.7 MB; inputs are cut to max_len, so it seeds a truncated compressed PCD.
+declare -A max_len=([text_reader]=16384 [pcd_reader]=16384 [ply_reader]=16384 [planner]=2048)
+failed=0
+summary=()
+for target in text_reader pcd_reader ply_reader planner; do
+  exe="$root/build-asan/tests/fuzz/fuzz_$target"
+  corpus="$work/corpus_$target"
+  rm -rf "$corpus" && mkdir -p "$corpus"
+  cp "$root/tests/fuzz/corpus/$target/"* "$corpus/" 2>/dev/null || true
+  for s in ${samples[$target]}; do cp "$root/$s" "$corpus/"; done
+  log="$work/$target.log"
+  echo "fuzz_$target: ${seconds} s, seeds: $(ls "$corpus" | wc -l) files"
+  status=0
+  (cd "$work" && timeout $((seconds * 3 + 60)) "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -max_len="${max_len[$target]}" -print_final_stats=1 -artifact_prefix="$work/artifacts/${target}-" "$corpus") \
+      >"$log" 2>&1 || status=$?
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  secs=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | grep -o 'in [0-9]*' | grep -o '[0-9]*' || echo "?")
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo "?")
+  line=$(printf '%-18s %10s executions in %4s s (%6s/s), coverage %5s edges, corpus %5s -> exit %d' \
+         "fuzz_$target" "$execs" "$secs" "$rate" "$cov" "$(ls "$corpus" | wc -l)" "$status")
+  summary+=("$line")
+  if [ "$status" -ne 0 ]; then
+    failed=1
+    echo "fuzz_$target FAILED (exit $status); the end of its log ($log):"
+    tail -60 "$log"
+  fi
+done
+echo "== fuzzing summary"
+printf '%s\n' "${summary[@]}"
+exit $failed

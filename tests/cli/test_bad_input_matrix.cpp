@@ -1,0 +1,257 @@
+// The bad-input matrix of issue 7: one row per input or option set, each with the exit code of
+// common/error.h and a substring of the one error line. For every row: no crash (exit < 128), exactly one
+// line `spacecurve: <file>[:<line>]: <what was wrong>; <what was expected>` on stderr, nothing on stdout,
+// no output or temporary file left behind, the input's checksum unchanged. Rows that must work (CRLF line
+// ends, a byte-order mark) exit 0 with the same poses as the plain file.
+#include <unistd.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "cli/cli_run.h"
+
+namespace spacecurve::test {
+namespace {
+
+// --- inputs -------------------------------------------------------------------------------------------
+std::string table1() { return readFile(std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv"); }
+
+std::string withCrlf(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  return out;
+}
+
+std::string randomBytes(std::size_t n, unsigned seed) {
+  std::string bytes(n, '\0');
+  std::mt19937 rng(seed);
+  for (char& c : bytes) c = static_cast<char>(rng() & 0xff);
+  return bytes;
+}
+
+std::string csvRows(const std::function<std::string(int)>& row, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += row(i) + "\n";
+  return out;
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+// 60 targets on a wave seam around a cylinder of radius 45 about z: a good input.
+std::string wave() {
+  return csvRows([](int i) {
+    const double a = i * 2 * M_PI / 60;
+    return num(45 * std::cos(a)) + "," + num(45 * std::sin(a)) + "," + num(20 * std::sin(3 * a));
+  }, 60);
+}
+
+std::string pcdHeader(const std::string& width, const std::string& points, const std::string& data) {
+  return "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + width +
+         "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + points + "\nDATA " + data + "\n";
+}
+
+std::string asciiPoints(int n) {
+  return csvRows([](int i) { return num(i) + " " + num(2 * i) + " " + num(i % 7); }, n);
+}
+
+// --- the table ----------------------------------------------------------------------------------------
+struct Row {
+  const char* name;
+  std::string file;     // the input's name in the scratch folder ("" for none)
+  std::string content;  // its bytes
+  std::string args;     // after "spacecurve"
+  int exit_code;
+  std::string message;  // substring of the error line; for exit 0: substring of the summary line
+  std::function<void(const fs::path&)> make = nullptr;  // instead of `content`: builds the input itself
+  std::string prefix = "";                              // e.g. setpriv for the unreadable file
+  std::string same_as = "";                             // exit 0: the plain content whose poses must match
+};
+
+const std::string kOut = " -o out.csv --report r.json";
+
+std::vector<Row> rows() {
+  const std::string t1 = table1();
+  const std::string nobody = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups" : "";
+  std::vector<Row> r = {
+      // Files that are not there or cannot be read.
+      {"missing file", "", "", "plan in.csv" + kOut, 3, "in.csv: no such file; expected an existing point file"},
+      {"directory", "", "", "plan in.csv" + kOut, 3, "in.csv: is a directory; expected a point file",
+       [](const fs::path& d) { fs::create_directories(d / "in.csv"); }},
+      {"unreadable file", "in.csv", wave(), "plan in.csv" + kOut, 3, "in.csv: cannot be opened for reading",
+       [](const fs::path& d) {
+         std::ofstream(d / "in.csv") << wave();
+         fs::permissions(d / "in.csv", fs::perms::none);
+       },
+       nobody},
+      {"unknown extension", "in.dat", wave(), "plan in.dat" + kOut, 3, "unknown extension '.dat'; expected .csv"},
+      // Text that holds no points.
+      {"empty file", "in.csv", "", "plan in.csv" + kOut, 3, "in.csv: file is empty; expected rows of x,y,z"},
+      {"blank lines only", "in.csv", "\n  \n\t\n", "plan in.csv" + kOut, 3, "in.csv: file is empty"},
+      {"comments only", "in.csv", "# x y z\n# nothing\n", "plan in.csv" + kOut, 3, "holds only comments"},
+      {"header only", "in.csv", "x,y,z\n", "plan in.csv" + kOut, 3, "in.csv: header only, no data rows; expected"},
+      {"text garbage", "in.csv", "Lorem ipsum dolor sit amet\nconsectetur adipiscing elit\n", "plan in.csv" + kOut, 3,
+       "in.csv:1: column 1: header 'lorem,ipsum,dolor,sit,amet' has no complete x,y,z field set; expected"},
+      {"binary file named .csv", "in.csv", randomBytes(4096, 4), "plan in.csv" + kOut, 3,
+       "binary data in a text file; expected rows of x,y,z numbers"},
+      {"binary PCD named .csv", "in.csv", pcdHeader("3", "3", "binary") + std::string(36, '\0'), "plan in.csv" + kOut,
+       3, "in.csv:12: binary data in a text file"},
+      // Rows that are not numbers, or not finite, or not the same shape.
+      {"non-numeric field", "in.csv", "x,y,z\n1,2,3\n4,x5,6\n", "plan in.csv" + kOut, 3,
+       "in.csv:3: column 3: 'x5' is not a number; expected a decimal y"},
+      {"NaN", "in.csv", "1,2,3\n1,nan,3\n", "plan in.csv" + kOut, 3, "in.csv:2: column 3: 'nan' is not finite; expected a finite y"},
+      {"Inf", "in.csv", "1,2,3\n1,2,Inf\n", "plan in.csv" + kOut, 3, "in.csv:2: column 5: 'Inf' is not finite"},
+      {"1e309 overflows a double", "in.csv", "1,2,3\n1e309,2,3\n", "plan in.csv" + kOut, 3,
+       "in.csv:2: column 1: '1e309' is not a number"},
+      {"1e308 coordinates", "in.csv", csvRows([](int i) {
+         const double a = i * 2 * M_PI / 40;
+         return num(1e308 * std::cos(a)) + "," + num(1e308 * std::sin(a)) + "," + num(1e307 * std::sin(3 * a));
+       }, 40), "plan in.csv" + kOut, 4, "in.csv: coordinates as large as 1e+308"},
+      {"mixed delimiters", "in.csv", "1,2,3\n4;5;6\n", "plan in.csv" + kOut, 3,
+       "in.csv:2: column 1: found 1 fields; expected 3 separated by ','"},
+      {"ragged rows", "in.csv", "1 2 3\n4 5 6 7\n", "plan in.csv" + kOut, 3, "in.csv:2: column 1: found 4 fields; expected 3"},
+      {"decimal commas", "in.csv", "1,5;2,0;3,25\n", "plan in.csv" + kOut, 3, "has a decimal comma; expected a decimal point"},
+      {"4 columns, no header", "in.csv", "1 2 3 4\n5 6 7 8\n", "plan in.csv" + kOut, 3,
+       "found 4 columns and no header; expected 3"},
+      {"--columns names a missing field", "in.csv", "x,y,z\n1,2,3\n", "plan in.csv --columns nx,ny,nz" + kOut, 3,
+       "in.csv: --columns: no field named 'nx'; expected one of the header's fields (x,y,z)"},
+      // Line ends and byte-order marks that must work.
+      {"CRLF line ends", "in.tsv", withCrlf(t1), "plan in.tsv" + kOut, 0, "520 poses -> out.csv", nullptr, "", t1},
+      {"UTF-8 byte-order mark", "in.tsv", "\xEF\xBB\xBF" + t1, "plan in.tsv" + kOut, 0, "520 poses", nullptr, "", t1},
+      {"BOM and CRLF, --method paper", "in.tsv", "\xEF\xBB\xBF" + withCrlf(t1), "plan in.tsv --method paper" + kOut, 0,
+       "520 poses", nullptr, "", t1},
+      // PCD and PLY files that lie or are cut short.
+      {"truncated binary PCD", "in.pcd", pcdHeader("100", "100", "binary") + std::string(500, '\x01'),
+       "plan in.pcd" + kOut, 3, "truncated binary PCD: header says 100 points (1200 bytes), file has 500; expected"},
+      {"PCD header lies about its point count", "in.pcd", pcdHeader("100", "1000", "ascii") + asciiPoints(100),
+       "plan in.pcd" + kOut, 3, "in.pcd:10: POINTS 1000 disagrees with WIDTH x HEIGHT = 100; expected"},
+      {"PCD with fewer rows than it says", "in.pcd", pcdHeader("1000", "1000", "ascii") + asciiPoints(100),
+       "plan in.pcd" + kOut, 3, "header says 1000 points, file has 100 data lines"},
+      {"PCD with a garbage header", "in.pcd", "VERSION 0.7\nFIELDZ x y z\n", "plan in.pcd" + kOut, 3,
+       "in.pcd:2: column 1: 'FIELDZ' is not a PCD header keyword; expected"},
+      {"PCD of NaN points only", "in.pcd", pcdHeader("3", "3", "ascii") + "nan nan nan\nnan nan nan\nnan nan nan\n",
+       "plan in.pcd" + kOut, 3, "holds no finite points (3 non-finite dropped)"},
+      {"PLY with faces only", "in.ply",
+       "ply\nformat ascii 1.0\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n3 0 1 2\n3 0 2 3\n",
+       "plan in.ply" + kOut, 3, "PLY has no vertices (faces only?); expected an 'element vertex N'"},
+      {"truncated binary PLY", "in.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 50\nproperty float x\nproperty float y\nproperty float z\n"
+       "end_header\n" + std::string(100, '\x02'),
+       "plan in.ply" + kOut, 3, "truncated binary PLY: its vertices need 600 bytes"},
+      // Points that read fine but cannot be planned.
+      {"2 points", "in.csv", "1,2,3\n4,5,6\n", "plan in.csv" + kOut, 4, "in.csv: a cylinder needs at least 6 points, got 2; expected"},
+      {"2 points, --method paper", "in.csv", "1,2,3\n4,5,6\n", "plan in.csv --method paper" + kOut, 4,
+       "in.csv: fewer than 4 distinct targets after cleaning"},
+      {"all points duplicates", "in.csv", csvRows([](int) { return "10,20,30"; }, 30), "plan in.csv" + kOut, 7,
+       "in.csv: all points are at the same place"},
+      {"all points duplicates, --method paper", "in.csv", csvRows([](int) { return "10,20,30"; }, 30),
+       "plan in.csv --method paper" + kOut, 4, "fewer than 4 distinct targets"},
+      {"collinear points", "in.csv", csvRows([](int i) { return num(i) + "," + num(2 * i) + "," + num(3 * i); }, 30),
+       "plan in.csv" + kOut, 7, "in.csv: the points are collinear"},
+      {"flat points on no circle", "in.csv",
+       csvRows([](int i) { return num(i % 5) + "," + num(i / 5) + ",0"; }, 25), "fit-cylinder in.csv -o fit.json", 7,
+       "in.csv: the points lie on one plane but on no circle"},
+      {"points on a flat circle", "in.csv", csvRows([](int i) {
+         const double a = i * 2 * M_PI / 36;
+         return num(30 * std::cos(a)) + "," + num(30 * std::sin(a)) + ",5";
+       }, 36), "plan in.csv" + kOut, 0, "36 targets, closed, 360 poses"},
+      {"no cylinder within the radius limits", "in.csv", wave(),
+       "fit-cylinder in.csv --radius-min 500 --radius-max 600 -o fit.json", 8, "in.csv: no cylinder found"},
+      // Options.
+      {"option value out of range", "in.csv", wave(), "plan in.csv --subdivisions 0" + kOut, 2, "--subdivisions: "},
+      {"angle out of range", "in.csv", wave(), "plan in.csv --max-angle 200" + kOut, 2, "--max-angle: "},
+      {"negative threads", "in.csv", wave(), "fit-cylinder in.csv --threads -1", 2, "--threads: "},
+      {"method not a choice", "in.csv", wave(), "plan in.csv --method best" + kOut, 2, "--method: "},
+      {"option value not a number", "in.csv", wave(), "plan in.csv --step abc" + kOut, 2, "--step"},
+      {"unknown option", "in.csv", wave(), "plan in.csv --bogus" + kOut, 2, "--bogus: unknown option"},
+      {"unknown command", "in.csv", wave(), "planx in.csv", 2, "planx: unknown option or extra argument"},
+      {"no input", "in.csv", wave(), "plan -o out.csv", 2, "input is required"},
+      {"radius-max below radius-min", "in.csv", wave(), "fit-cylinder in.csv --radius-min 5 --radius-max 1", 2,
+       "--radius-max: 1.000000 is below --radius-min 5.000000; expected"},
+      {"viewpoint not three numbers", "in.csv", wave(), "plan in.csv --surface-cloud in.csv --viewpoint 1,2" + kOut, 2,
+       "--viewpoint: '1,2' is not three numbers; expected x,y,z"},
+      {"--normal surface without a scan", "in.csv", wave(), "plan in.csv --normal surface" + kOut, 2,
+       "--normal surface: no scan given; expected --surface-cloud"},
+      {"--columns with two fields", "in.csv", wave(), "plan in.csv --columns 0,1" + kOut, 2,
+       "--columns: got 2 fields; expected exactly three"},
+      // Outputs.
+      {"output in a missing folder", "in.csv", wave(), "plan in.csv -o nope/out.csv", 5,
+       "nope/out.csv: folder 'nope' does not exist; expected an existing folder"},
+      {"report in a missing folder", "in.csv", wave(), "plan in.csv -o out.csv --report nope/r.json", 5, "does not exist"},
+      {"output equal to the input", "in.csv", wave(), "plan in.csv -o ./in.csv", 5, "./in.csv: is the input file; expected"},
+      {"fit output equal to the input", "in.csv", wave(), "fit-cylinder in.csv -o in.csv", 5, "is the input file"},
+      {"report equal to the output", "in.csv", wave(), "plan in.csv -o out.csv --report ./out.csv", 5,
+       "--report is the same file as --output"},
+      {"output is a folder", "in.csv", wave(), "plan in.csv -o sub", 5, "sub: is a folder; expected a file name",
+       [](const fs::path& d) {
+         std::ofstream(d / "in.csv") << wave();
+         fs::create_directories(d / "sub");
+       }},
+  };
+  return r;
+}
+
+std::string posesOf(const fs::path& dir, const std::string& content, const std::string& args) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "in.tsv", std::ios::binary) << content;
+  const CliRun run = runCli(dir, "plan in.tsv " + args + " -o out.csv");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return readFile(dir / "out.csv");
+}
+
+TEST_F(Cli, BadInputMatrix) {
+  const std::vector<Row> table = rows();
+  ASSERT_GE(table.size(), 30u);
+  // <file>[:<line>]: [column C: ]<what was wrong>; <what was expected>   (or <option>: ...)
+  const std::regex one_line(R"(^spacecurve: [^ :]+(:[0-9]+)?: [^\n]*; [^\n]+\n$)");
+  for (const Row& row : table) {
+    SCOPED_TRACE(row.name);
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    if (row.make) {
+      row.make(dir_);
+    } else if (!row.file.empty()) {
+      std::ofstream(dir_ / row.file, std::ios::binary) << row.content;
+    }
+    const bool has_input = !row.file.empty() && fs::is_regular_file(dir_ / row.file);
+    const std::uint64_t before_sum = has_input ? checksum(dir_ / row.file) : 0;
+    const auto before = entries(dir_);
+
+    const CliRun run = runCli(dir_, row.args, row.prefix);
+    EXPECT_LT(run.exit_code, 128) << "crashed: " << run.err;
+    EXPECT_EQ(run.exit_code, row.exit_code) << run.err;
+    EXPECT_NE(run.err.find(row.message), std::string::npos) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    if (has_input) {
+      fs::permissions(dir_ / row.file, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::add);
+      EXPECT_EQ(checksum(dir_ / row.file), before_sum) << "the input was modified";
+    }
+    if (row.exit_code != 0) {
+      EXPECT_TRUE(std::regex_search(run.err, one_line)) << run.err;
+      EXPECT_TRUE(run.out.empty()) << run.out;
+      EXPECT_EQ(entries(dir_), before) << "an output or temporary file was left behind";
+      continue;
+    }
+    std::set<std::string> expected = before;
+    if (row.args.find(" -o out.csv") != std::string::npos) expected.insert("out.csv");
+    if (row.args.find("--report r.json") != std::string::npos) expected.insert("r.json");
+    EXPECT_EQ(entries(dir_), expected);
+    if (!row.same_as.empty()) {  // the same poses as the plain file, byte for byte
+      const std::string method = row.args.find("--method paper") != std::string::npos ? "--method paper" : "";
+      EXPECT_EQ(readFile(dir_ / "out.csv"), posesOf(dir_.string() + "_plain", row.same_as, method));
+      fs::remove_all(dir_.string() + "_plain");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace spacecurve::test

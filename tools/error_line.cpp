@@ -1,0 +1,40 @@
+#include "error_line.h"
+
+namespace spacecurve::tools {
+namespace {
+
+bool startsWith(const std::string& text, const std::string& prefix) {
+  return !prefix.empty() && text.compare(0, prefix.size(), prefix) == 0;
+}
+
+// "...; expected ..." is the second half of every line; a message without one gets the generic hint.
+std::string withExpectation(const std::string& message, const std::string& hint) {
+  return message.find("; ") != std::string::npos ? message : message + "; " + hint;
+}
+
+}  // namespace
+
+std::string errorLine(const Error& error, const std::string& input) {
+  const std::string what = error.what();
+  if (dynamic_cast<const InputError*>(&error) != nullptr || dynamic_cast<const OutputError*>(&error) != nullptr ||
+      startsWith(what, "--") || startsWith(what, input + ":"))
+    return "spacecurve: " + withExpectation(what, "expected a readable point file and writable outputs");
+  if (dynamic_cast<const ConfigError*>(&error) != nullptr)
+    return "spacecurve: " + withExpectation(what, "expected option values within their ranges (see --help)");
+  return "spacecurve: " + (input.empty() ? std::string("input") : input) + ": " +
+         withExpectation(what, "expected target points on one curve on a cylinder");
+}
+
+std::string parseErrorLine(const CLI::ParseError& error) {
+  std::string what = error.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr) {
+    const std::size_t colon = what.find(": ");
+    const std::string extras = colon == std::string::npos ? what : what.substr(colon + 2);
+    return "spacecurve: " + extras + ": unknown option or extra argument; expected the options of --help";
+  }
+  if (dynamic_cast<const CLI::RequiredError*>(&error) != nullptr)
+    return "spacecurve: arguments: " + what + "; expected a command line like the examples of --help";
+  return "spacecurve: " + withExpectation(what, "expected a value as --help describes") ;
+}
+
+}  // namespace spacecurve::tools

@@ -1,0 +1,21 @@
+#pragma once
+// The one error line of the command line: `spacecurve: <file>:<line>: <what was wrong>; <what was expected>`,
+// or `spacecurve: <option>: ...` for options.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "spacecurve/common/error.h"
+
+namespace spacecurve::tools {
+
+/// The line for a spacecurve error met while working on `input` (the command's input file). Input and
+/// output errors name their file already, option errors their option; the rest (the points could not be
+/// planned) are about the input, so it is named first.
+std::string errorLine(const Error& error, const std::string& input);
+
+/// The line for a command-line parse error (unknown option, value out of range, missing argument).
+std::string parseErrorLine(const CLI::ParseError& error);
+
+}  // namespace spacecurve::tools
