@@ -1,5 +1,7 @@
 #include "error_line.h"
 
+#include <regex>
+
 namespace spacecurve::tools {
 namespace {
 
@@ -26,7 +28,8 @@ std::string errorLine(const Error& error, const std::string& input) {
 }
 
 std::string parseErrorLine(const CLI::ParseError& error) {
-  std::string what = error.what();
+  // CLI11 prints the upper end of an open range as every digit of DBL_MAX.
+  const std::string what = std::regex_replace(error.what(), std::regex("[0-9]{40,}(\\.[0-9]*)?"), "inf");
   if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr) {
     const std::size_t colon = what.find(": ");
     const std::string extras = colon == std::string::npos ? what : what.substr(colon + 2);

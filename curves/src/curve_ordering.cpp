@@ -112,10 +112,13 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
     }
   std::sort(result.curve_sizes.rbegin(), result.curve_sizes.rend());
   if (result.curve_sizes.size() > 1 && !config.keep_largest) {
+    // At most 10 sizes: one line, however many stray points a dense scan has.
     std::string sizes;
-    for (const std::size_t s : result.curve_sizes) sizes += (sizes.empty() ? "" : ", ") + std::to_string(s);
-    throw DataError("the points form " + std::to_string(result.curve_sizes.size()) +
-                    " separate curves (sizes " + sizes + "); --largest-curve keeps the biggest");
+    const std::size_t shown = std::min<std::size_t>(10, result.curve_sizes.size());
+    for (std::size_t k = 0; k < shown; ++k) sizes += (k == 0 ? "" : ", ") + std::to_string(result.curve_sizes[k]);
+    if (shown < result.curve_sizes.size()) sizes += " and " + std::to_string(result.curve_sizes.size() - shown) + " more";
+    throw DataError("the points form " + std::to_string(result.curve_sizes.size()) + " separate curves (sizes " +
+                    sizes + "); expected one curve, or --largest-curve to keep the biggest");
   }
   result.dropped = n - size_of[root];
 

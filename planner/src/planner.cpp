@@ -43,9 +43,9 @@ void PlannerConfig::validate() const {
   sampling.validate();
   if (smoothing < 0.0) throw ConfigError("smoothing must be >= 0 (0: interpolate)");
   if (max_angle_deg < 0.0 || max_angle_deg >= 180.0) throw ConfigError("max angle must be in [0, 180) degrees");
-  if (normalKind() == NormalKind::kSurface && !surface) throw ConfigError("--normal surface: no scan given; expected --surface-cloud scan.pcd with it");
+  if (normalKind() == NormalKind::kSurface && !surface) throw ConfigError("--normal: surface needs a scan; expected --surface-cloud scan.pcd with it");
   if (normalKind() == NormalKind::kCylinder && method == Method::kPaper)
-    throw ConfigError("--normal cylinder: needs the recovered axis; expected --method robust with it");
+    throw ConfigError("--normal: cylinder needs the recovered axis; expected --method robust with it");
   if (project_to_surface && normalKind() != NormalKind::kSurface)
     throw ConfigError("--project-to-surface: no surface to project onto; expected --normal surface (--surface-cloud) with it");
   if (!(outliers.max_sigmas > 0.0)) throw ConfigError("outlier sigmas must be > 0");
@@ -114,6 +114,14 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     }
     kept = fit.inliers;
     axis = fit.model.axis;
+  }
+
+  // Points that all coincide define no curve (and give the automatic merge radius 0, so none would merge).
+  if (!kept.empty()) {
+    const Eigen::Vector3d& first = input.points[kept.front()];
+    if (std::all_of(kept.begin(), kept.end(), [&](std::size_t i) { return input.points[i] == first; }))
+      throw DegenerateError("all " + std::to_string(kept.size()) +
+                            " points are at the same place, they define no curve; expected points spread along a curve");
   }
 
   // Near-duplicates where views overlap become one target.

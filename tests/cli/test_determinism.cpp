@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "cli/cli_run.h"
 
 namespace spacecurve::test {

@@ -34,6 +34,10 @@ spacecurve::planner::PlannerConfig configFrom(const std::uint8_t* o) {
   if (o[3] & 128) c.duplicates.radius = 0.5;
   c.cylinder.num_threads = 1;
   c.cylinder.seed = 1;
+  // A coarser axis search (the full one costs seconds per input under ASan): the same code paths.
+  c.cylinder.directions = 60;
+  c.cylinder.max_iterations = 60;
+  c.cylinder.refinement_iterations = 10;
   return c;
 }
 

@@ -6,6 +6,7 @@
 
 #include "spacecurve/common/coordinate_range.h"
 #include "spacecurve/common/error.h"
+#include "spacecurve/curves/curve_ordering.h"
 #include "spacecurve/fitting/cylinder_fit.h"
 #include "spacecurve/planner/planner.h"
 
@@ -45,6 +46,42 @@ TEST(CoordinateRange, LargeButRepresentableCoordinatesPlan) {
     const Eigen::Matrix3d r = pose.world_T_tool.linear();
     ASSERT_TRUE(r.allFinite() && pose.position().allFinite());
     EXPECT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+// Found by the bad-input matrix: 30 copies of one point under --method paper gave an automatic merge
+// radius of 0, so nothing merged and the spline failed on "targets 0 and 1 coincide". Both methods now
+// name the real problem.
+TEST(DegenerateInput, AllPointsAtOnePlaceIsADegenerateErrorForBothMethods) {
+  io::PointSet set;
+  set.points.assign(30, Eigen::Vector3d(10, 20, 30));
+  set.group.assign(30, 0);
+  for (const Method method : {Method::kRobust, Method::kPaper}) {
+    PlannerConfig config;
+    config.method = method;
+    try {
+      plan(set, config);
+      FAIL() << "planned 30 coincident points";
+    } catch (const DegenerateError& e) {
+      EXPECT_NE(std::string(e.what()).find("at the same place"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Found by the 10^7-point plan of BENCHMARKS.md: 865 stray points made an error "line" of 865 sizes. The
+// sizes are capped at 10, the rest counted.
+TEST(DegenerateInput, ManySeparateCurvesAreNamedOnOneShortLine) {
+  Points3 points;
+  for (int i = 0; i < 200; ++i) points.emplace_back(50 * std::cos(i * 0.01), 50 * std::sin(i * 0.01), 0);
+  for (int k = 0; k < 25; ++k) points.emplace_back(1000.0 + 100.0 * k, -500.0, 40.0 * (k % 3));  // strays
+  try {
+    curves::orderAlongCurve(points, {});
+    FAIL() << "ordered 26 separate curves as one";
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the points form 26 separate curves (sizes 200, 1, 1, 1, 1, 1, 1, 1, 1, 1 and 16 more)"),
+              std::string::npos) << what;
+    EXPECT_LT(what.size(), 200u);
   }
 }
 
