@@ -52,6 +52,26 @@ std::uint64_t countDataLines(std::ifstream& in, std::uint64_t enough) {
   return lines;
 }
 
+// PCL's ASCII PCD reader keeps a row with the wrong number of values as a point of zeros (a silent (0,0,0)
+// target), and reads '#' rows as numbers: every row must hold exactly `values` numbers-to-be.
+void checkAsciiRows(std::ifstream& in, const std::string& path, std::size_t number, std::uint64_t points,
+                    std::uint64_t values) {
+  std::uint64_t rows = 0;
+  std::string line;
+  while (rows < points && nextLine(in, line, number)) {
+    if (line.empty()) continue;  // PCL skips empty rows, but reads a row of white space as a point of zeros
+    const auto t = tokens(line);
+    if (t.size() != values || t[0][0] == '#')
+      throw InputError(path, number, 0,
+                       "data row has " + std::to_string(t.size()) + " values" + (!t.empty() && t[0][0] == '#' ? " (a comment)" : "") +
+                           "; expected " + std::to_string(values) + " (one per field and count)");
+    ++rows;
+  }
+  if (rows < points)
+    throw InputError(path, 0, 0, "truncated: header says " + std::to_string(points) + " points, file has " +
+                                     std::to_string(rows) + " data lines; expected one line per point");
+}
+
 }  // namespace
 
 void checkPcdHeader(const std::string& path) {
@@ -66,6 +86,9 @@ void checkPcdHeader(const std::string& path) {
     if (!nextLine(in, line, number) || number > 1000)
       throw InputError(path, number, 0, "PCD header has no DATA line; expected a PCD header ending in DATA");
     if (line.empty() || line[0] == '#') continue;
+    // PCL's header parser crashes on a line of only white space and rejects one that starts with it.
+    if (line[0] == ' ' || line[0] == '\t')
+      throw InputError(path, number, 1, "header line starts with white space; expected a PCD header keyword at its start");
     const auto t = tokens(line);
     if (t.empty()) continue;
     if (std::find(kKeywords.begin(), kKeywords.end(), t[0]) == kKeywords.end())
@@ -81,7 +104,7 @@ void checkPcdHeader(const std::string& path) {
     if (keys[list].size() != fields)
       throw InputError(path, line_of[list], 0, std::string(list) + " has " + std::to_string(keys[list].size()) +
                                                  " entries; expected one per field (" + std::to_string(fields) + ")");
-  std::uint64_t point_step = 0;
+  std::uint64_t point_step = 0, values = 0;
   for (std::size_t f = 0; f < fields; ++f) {
     std::uint64_t size = 0, count = 0;
     if (!toCount(keys["SIZE"][f], size) || (size != 1 && size != 2 && size != 4 && size != 8))
@@ -91,6 +114,7 @@ void checkPcdHeader(const std::string& path) {
     if (!toCount(keys["COUNT"][f], count) || count == 0 || count > 1u << 20)
       throw InputError(path, line_of["COUNT"], 0, "COUNT '" + keys["COUNT"][f] + "'; expected a positive count");
     point_step += size * count;
+    values += count;
   }
   std::uint64_t width = 0, height = 1, points = 0;
   if (keys["WIDTH"].size() != 1 || !toCount(keys["WIDTH"][0], width))
@@ -111,9 +135,7 @@ void checkPcdHeader(const std::string& path) {
   const std::string data = keys["DATA"].empty() ? "" : keys["DATA"][0];
   const std::uint64_t expected = points * point_step;
   if (data == "ascii") {
-    const std::uint64_t lines = countDataLines(in, points);
-    if (lines < points)
-      throw InputError(path, 0, 0, "truncated: header says " + std::to_string(points) + " points, file has " + std::to_string(lines) + " data lines; expected one line per point");
+    checkAsciiRows(in, path, number, points, values);
   } else if (data == "binary") {
     const std::uint64_t have = remainingBytes(in, path);
     if (have < expected)

@@ -80,7 +80,10 @@ const std::string kOut = " -o out.csv --report r.json";
 
 std::vector<Row> rows() {
   const std::string t1 = table1();
-  const std::string nobody = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups" : "";
+  // Root reads any file, so as root the unreadable row runs as nobody (LeakSanitizer cannot trace a process
+  // that changed its user, so leak checking is off for that one run of the sanitizer build).
+  const std::string nobody =
+      ::geteuid() == 0 ? "ASAN_OPTIONS=detect_leaks=0 setpriv --reuid=65534 --regid=65534 --clear-groups" : "";
   std::vector<Row> r = {
       // Files that are not there or cannot be read.
       {"missing file", "", "", "plan in.csv" + kOut, 3, "in.csv: no such file; expected an existing point file"},

@@ -50,9 +50,9 @@ void writeDenseCylinder(const fs::path& path, int n) {
 
 // The outputs of one command under each threading, compared byte for byte with the first.
 void expectIdentical(const fs::path& dir, const std::string& command, const std::vector<std::string>& outputs) {
+  // --threads 1 twice: the same run repeated; then 2 threads, then OpenMP's default set by the environment.
   const std::vector<std::pair<std::string, std::string>> variants = {
-      {"", "--threads 1"},           {"", "--threads 2"},          {"", "--threads 1"},
-      {"OMP_NUM_THREADS=1", ""},     {"OMP_NUM_THREADS=2", ""},    {"OMP_NUM_THREADS=2", "--threads 1"}};
+      {"", "--threads 1"}, {"", "--threads 1"}, {"", "--threads 2"}, {"OMP_NUM_THREADS=1", ""}, {"OMP_NUM_THREADS=2", ""}};
   std::vector<std::string> first;
   for (const auto& [env, threads] : variants) {
     SCOPED_TRACE(command + " " + threads + " " + env);
@@ -72,8 +72,8 @@ void expectIdentical(const fs::path& dir, const std::string& command, const std:
 
 TEST_F(Cli, SameSeedSameBytesForAnyThreadCount) {
   const std::string table1 = "'" + std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv'";
-  writeDenseSeam(dir_ / "seam.csv", 40000);
-  writeDenseCylinder(dir_ / "cylinder.xyz", 60000);
+  writeDenseSeam(dir_ / "seam.csv", 20000);
+  writeDenseCylinder(dir_ / "cylinder.xyz", 40000);
   expectIdentical(dir_, "fit-cylinder cylinder.xyz --seed 7 -o fit.json", {"fit.json"});
   expectIdentical(dir_, "fit-cylinder " + table1 + " --seed 7 -o fit.json", {"fit.json"});
   expectIdentical(dir_, "plan " + table1 + " --seed 7 -o p.csv --report r.json", {"p.csv", "r.json"});

@@ -111,6 +111,42 @@ TEST_F(PclPointReader, RejectsTruncatedAndLyingPcdHeaders) {
   EXPECT_THROW(readPoints(faces), InputError);
 }
 
+// Found by fuzz_pcd_reader (tests/fuzz/corpus/pcd_reader/regress_*): a header line of one space made PCL's
+// PCDReader dereference a null pointer (SEGV). The header check now refuses it first.
+TEST_F(PclPointReader, HeaderLineOfWhiteSpaceIsAnErrorNotACrash) {
+  const std::string path = (dir_ / "s.pcd").string();
+  std::ofstream(path) << " \nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 6\nDATA ascii\n1 2 3\n1 2 3\n1 2 3\n"
+                         "1 2 3\n1 2 3\n1 2 3\n";
+  try {
+    readPoints(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.pcd:1: column 1: header line starts with white space; expected"),
+              std::string::npos) << e.what();
+  }
+  const std::string fuzzed = std::string(SPACECURVE_SAMPLES_DIR) +
+                             "/../tests/fuzz/corpus/pcd_reader/regress_header_white_space_line_segv.pcd";
+  EXPECT_THROW(readPoints(fuzzed), InputError);
+}
+
+// Found while minimising that input: PCL keeps an ASCII row with the wrong number of values, or a '#' row,
+// as a point of zeros. Such rows are now errors naming their line.
+TEST_F(PclPointReader, AsciiRowsWithTheWrongValueCountAreErrorsNotZeroPoints) {
+  const std::string header = "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n";
+  const std::string short_row = (dir_ / "short.pcd").string(), comment = (dir_ / "comment.pcd").string();
+  std::ofstream(short_row) << header << "1 2 3\n4 5\n7 8 9\n";
+  std::ofstream(comment) << header << "1 2 3\n# 4 5\n7 8 9\n";
+  for (const auto& [path, what] : {std::pair{short_row, std::string("short.pcd:11: data row has 2 values; expected 3")},
+                                   std::pair{comment, std::string("comment.pcd:11: data row has 3 values (a comment); expected 3")}}) {
+    try {
+      readPoints(path);
+      ADD_FAILURE() << "expected an InputError for " << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(PclSample, ReadsTheMugSceneAndCountsItsHoles) {
   const PointSet set = readPoints(std::string(SPACECURVE_SAMPLES_DIR) + "/table_scene_mug_stereo_textured.pcd");
   EXPECT_EQ(set.points.size() + set.nan_dropped, 640u * 480u);
