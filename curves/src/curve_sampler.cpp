@@ -52,6 +52,15 @@ double chordDeviation(const CubicSpline3& spline, std::size_t i, double u0, doub
 
 }  // namespace
 
+void checkPoseCount(const std::vector<int>& parts) {
+  std::size_t total = 0;
+  for (const int p : parts) total += static_cast<std::size_t>(std::max(p, 0));
+  if (total > kMaxPoses)
+    throw DataError("the sampling rules ask for " + std::to_string(total) + " poses; expected at most " +
+                    std::to_string(kMaxPoses) + " (a coarser --step, --chord-tolerance or --max-angle, or --smoothing "
+                    "for a kinked curve)");
+}
+
 std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfig& config) {
   config.validate();
   std::vector<int> parts(spline.segmentCount(), config.subdivisions);
@@ -66,21 +75,24 @@ std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfi
     }
     parts[i] = std::min(parts[i], 1000000);
   }
+  checkPoseCount(parts);
   if (config.chord_tolerance > 0.0) {
     for (int guard = 0; guard < 20; ++guard) {
       const auto samples = sampleParts(spline, parts, !config.paperSteps());
-      bool ok = true;
+      // Each segment with a chord too far from the curve doubles its parts once per round (doubling once
+      // per failing chord made a kink jump to 10^6 parts at once: found by fuzz_planner).
+      std::vector<bool> too_far(parts.size(), false);
       for (std::size_t j = 0; j < samples.size(); ++j) {
         const CurveSample& a = samples[j];
         if (a.segment >= spline.segmentCount()) continue;
         const bool last_of_segment = j + 1 == samples.size() || samples[j + 1].segment != a.segment;
         const double u1 = last_of_segment ? 1.0 : samples[j + 1].u;
-        if (chordDeviation(spline, a.segment, a.u, u1) > config.chord_tolerance) {
-          parts[a.segment] = std::min(2 * parts[a.segment], 1000000);
-          ok = false;
-        }
+        if (chordDeviation(spline, a.segment, a.u, u1) > config.chord_tolerance) too_far[a.segment] = true;
       }
-      if (ok) break;
+      if (std::none_of(too_far.begin(), too_far.end(), [](bool b) { return b; })) break;
+      for (std::size_t i = 0; i < parts.size(); ++i)
+        if (too_far[i]) parts[i] = std::min(2 * parts[i], 1000000);
+      checkPoseCount(parts);
     }
   }
   return parts;

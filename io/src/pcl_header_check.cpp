@@ -30,11 +30,12 @@ bool toCount(const std::string& text, std::uint64_t& value) {
   return true;
 }
 
-// Reads the next header line; false at end of file. Strips '\r'.
+// Reads the next header line; false at end of file. Strips a trailing '\r'.
 bool nextLine(std::ifstream& in, std::string& line, std::size_t& number) {
   if (!std::getline(in, line)) return false;
   ++number;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+  // A line of only "\r" is kept as is: to PCL's PCD header parser it is white space (and crashed it).
+  if (line.size() > 1 && line.back() == '\r') line.pop_back();
   return true;
 }
 
@@ -87,7 +88,7 @@ void checkPcdHeader(const std::string& path) {
       throw InputError(path, number, 0, "PCD header has no DATA line; expected a PCD header ending in DATA");
     if (line.empty() || line[0] == '#') continue;
     // PCL's header parser crashes on a line of only white space and rejects one that starts with it.
-    if (line[0] == ' ' || line[0] == '\t')
+    if (line[0] == ' ' || line[0] == '\t' || line[0] == '\r')
       throw InputError(path, number, 1, "header line starts with white space; expected a PCD header keyword at its start");
     const auto t = tokens(line);
     if (t.empty()) continue;

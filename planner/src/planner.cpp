@@ -246,6 +246,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
       parts[i] = std::min(std::max(parts[i] + 1, wanted), 1000000);
     }
     if (ok) break;
+    curves::checkPoseCount(parts);
   }
   report.normal = normals.name();
   report.surface_ignored = config.surface && config.normalKind() != NormalKind::kSurface;

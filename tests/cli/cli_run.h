@@ -1,6 +1,7 @@
 #pragma once
 // Running the `spacecurve` executable from tests: exit code, stdout, stderr, and what it left in a folder.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -58,14 +59,16 @@ inline std::set<std::string> entries(const fs::path& dir) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spacecurve_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    // The process id keeps runs of the same test in other trees (or the sanitizer tree) apart.
+    dir_ = fs::temp_directory_path() / ("spacecurve_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
   void TearDown() override {
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
-    fs::remove_all(dir_);
+    std::error_code ec;
+    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(dir_, ec);
   }
   fs::path dir_;
 };

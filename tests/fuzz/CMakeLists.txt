@@ -1,14 +1,20 @@
 # libFuzzer targets (clang only): one per reader this project writes itself, one for the planner.
 # Built in the sanitizer tree of scripts/sanitize.sh; run by scripts/fuzz.sh (and .ci/run).
-function(spacecurve_fuzzer name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE spacecurve::spacecurve)
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  spacecurve_warnings(${name})
-endfunction()
-
-spacecurve_fuzzer(fuzz_text_reader)
-spacecurve_fuzzer(fuzz_pcd_reader)
-spacecurve_fuzzer(fuzz_ply_reader)
-spacecurve_fuzzer(fuzz_planner)
+# Every tree with tests also builds replay_<target>: the same target code without libFuzzer, which ctest
+# runs over tests/fuzz/corpus/<target>/ (seeds and regression inputs).
+set(SPACECURVE_FUZZ_TARGETS text_reader pcd_reader ply_reader planner)
+foreach(target ${SPACECURVE_FUZZ_TARGETS})
+  if(SPACECURVE_BUILD_FUZZERS)
+    add_executable(fuzz_${target} fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE spacecurve::spacecurve)
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    spacecurve_warnings(fuzz_${target})
+  endif()
+  if(SPACECURVE_BUILD_TESTS)
+    add_executable(replay_${target} fuzz_${target}.cpp replay_main.cpp)
+    target_link_libraries(replay_${target} PRIVATE spacecurve::spacecurve)
+    spacecurve_warnings(replay_${target})
+    add_test(NAME fuzz_corpus_${target} COMMAND replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  endif()
+endforeach()

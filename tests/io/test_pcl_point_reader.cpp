@@ -124,9 +124,12 @@ TEST_F(PclPointReader, HeaderLineOfWhiteSpaceIsAnErrorNotACrash) {
     EXPECT_NE(std::string(e.what()).find("s.pcd:1: column 1: header line starts with white space; expected"),
               std::string::npos) << e.what();
   }
-  const std::string fuzzed = std::string(SPACECURVE_SAMPLES_DIR) +
-                             "/../tests/fuzz/corpus/pcd_reader/regress_header_white_space_line_segv.pcd";
-  EXPECT_THROW(readPoints(fuzzed), InputError);
+  // The second crash: a first line of only "\r" (a CRLF file's blank line), also white space to PCL.
+  const std::string cr = (dir_ / "cr.pcd").string();
+  std::ofstream(cr, std::ios::binary) << "\r\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n1 2 3\n";
+  EXPECT_THROW(readPoints(cr), InputError);
+  for (const char* name : {"regress_header_white_space_line_segv.pcd", "regress_header_cr_line_segv.pcd"})
+    EXPECT_THROW(readPoints(std::string(SPACECURVE_SAMPLES_DIR) + "/../tests/fuzz/corpus/pcd_reader/" + name), InputError);
 }
 
 // Found while minimising that input: PCL keeps an ASCII row with the wrong number of values, or a '#' row,

@@ -7,7 +7,9 @@
 #include "spacecurve/common/coordinate_range.h"
 #include "spacecurve/common/error.h"
 #include "spacecurve/curves/curve_ordering.h"
+#include "spacecurve/curves/curve_sampler.h"
 #include "spacecurve/fitting/cylinder_fit.h"
+#include "spacecurve/fitting/spline_fitting.h"
 #include "spacecurve/planner/planner.h"
 
 namespace spacecurve::planner {
@@ -82,6 +84,34 @@ TEST(DegenerateInput, ManySeparateCurvesAreNamedOnOneShortLine) {
     EXPECT_NE(what.find("the points form 26 separate curves (sizes 200, 1, 1, 1, 1, 1, 1, 1, 1, 1 and 16 more)"),
               std::string::npos) << what;
     EXPECT_LT(what.size(), 200u);
+  }
+}
+
+// Found by fuzz_planner (corpus/planner/regress_chord_tolerance_kink_timeout): with --chord-tolerance, a
+// segment doubled its parts once per chord that strayed, so one kink jumped to 10^6 parts and the plan ran
+// for minutes. Each segment now doubles once per round: a hairpin of 8 targets meets a 0.01 tolerance with
+// a few thousand poses.
+TEST(Sampling, ChordToleranceOnAHairpinConvergesWithFewPoses) {
+  // Up 30 and back down 0.5 beside it: the interpolating spline turns sharply at the top.
+  Points3 targets;
+  for (int i = 0; i < 8; ++i) targets.emplace_back(i < 4 ? 0.0 : 0.5, 0.0, i < 4 ? 10.0 * i : 10.0 * (7 - i));
+  const curves::CubicSpline3 spline = fitting::interpolateSpline(targets);
+  curves::SamplingConfig rules;
+  rules.chord_tolerance = 0.01;
+  const std::vector<curves::CurveSample> samples = curves::CurveSampler(rules).sample(spline);
+  EXPECT_LT(samples.size(), 20000u);
+  EXPECT_LE(curves::largestChordDeviation(spline, samples), 0.01);
+}
+
+// Sampling rules that ask for more than curves::kMaxPoses poses are a DataError naming the count.
+TEST(Sampling, MorePosesThanTheLimitIsADataError) {
+  PlannerConfig config;
+  config.sampling.step = 1e-4;  // ~ 2 pi 45 / 1e-4 = 2.8 million poses
+  try {
+    plan(ring(45, 40), config);
+    FAIL() << "sampled millions of poses";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("poses; expected at most 2000000"), std::string::npos) << e.what();
   }
 }
 

@@ -32,6 +32,12 @@ struct SamplingConfig {
   bool paperSteps() const { return step == 0.0 && chord_tolerance == 0.0; }
 };
 
+/// The most poses a curve is sampled into; the rules asking for more is a DataError, not minutes of work.
+constexpr std::size_t kMaxPoses = 2000000;
+
+/// \brief Throws DataError when `parts` add up to more than kMaxPoses.
+void checkPoseCount(const std::vector<int>& parts);
+
 /// \brief Parts per segment that satisfy `config`: the subdivisions, `ceil(length / step)`, and as many as
 /// the chord tolerance needs (from the segment's largest curvature, `chord = kappa l^2 / 8`, then checked
 /// on the curve and doubled until it holds).
