@@ -1,6 +1,7 @@
 #include "pcl_header_check.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -88,7 +89,7 @@ void checkPcdHeader(const std::string& path) {
       throw InputError(path, number, 0, "PCD header has no DATA line; expected a PCD header ending in DATA");
     if (line.empty() || line[0] == '#') continue;
     // PCL's header parser crashes on a line of only white space and rejects one that starts with it.
-    if (line[0] == ' ' || line[0] == '\t' || line[0] == '\r')
+    if (std::isspace(static_cast<unsigned char>(line[0])))
       throw InputError(path, number, 1, "header line starts with white space; expected a PCD header keyword at its start");
     const auto t = tokens(line);
     if (t.empty()) continue;

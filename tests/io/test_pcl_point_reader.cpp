@@ -128,7 +128,8 @@ TEST_F(PclPointReader, HeaderLineOfWhiteSpaceIsAnErrorNotACrash) {
   const std::string cr = (dir_ / "cr.pcd").string();
   std::ofstream(cr, std::ios::binary) << "\r\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n1 2 3\n";
   EXPECT_THROW(readPoints(cr), InputError);
-  for (const char* name : {"regress_header_white_space_line_segv.pcd", "regress_header_cr_line_segv.pcd"})
+  for (const char* name : {"regress_header_white_space_line_segv.pcd", "regress_header_cr_line_segv.pcd",
+                           "regress_header_vt_line_segv.pcd"})
     EXPECT_THROW(readPoints(std::string(SPACECURVE_SAMPLES_DIR) + "/../tests/fuzz/corpus/pcd_reader/" + name), InputError);
 }
 
