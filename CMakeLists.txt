@@ -13,6 +13,14 @@ option(SPACECURVE_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(SPACECURVE_BUILD_TESTS "Build the gtest suite" ON)
 option(SPACECURVE_BUILD_EXAMPLES "Build the example programs samples/NN_*.cpp (run by the tests)" ON)
 option(SPACECURVE_BUILD_BENCHMARKS "Build the benchmark programs (compare with PCL)" OFF)
+option(SPACECURVE_SANITIZE "Build every target with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SPACECURVE_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; implies SPACECURVE_SANITIZE)" OFF)
+
+# One sanitizer tree serves both the ASan+UBSan test suite and the fuzz targets (scripts/sanitize.sh).
+if(SPACECURVE_SANITIZE OR SPACECURVE_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_program(SPACECURVE_CCACHE ccache)
 if(SPACECURVE_CCACHE)
@@ -108,6 +116,10 @@ target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR} ${
 target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt octomap octomath)
 spacecurve_warnings(spacecurve)
 include(cmake/spacecurve_package.cmake)
+if(SPACECURVE_BUILD_FUZZERS)
+  # Coverage instrumentation for the fuzzers; the sanitizer runtime provides its hooks for the tests too.
+  target_compile_options(spacecurve PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 # VTK (off-screen pictures) only in spacecurve_render and the spacecurve-render program.
 add_subdirectory(render)
@@ -129,4 +141,7 @@ if(SPACECURVE_DOXYGEN)
 endif()
 if(SPACECURVE_BUILD_EXAMPLES)
   add_subdirectory(samples)
+endif()
+if(SPACECURVE_BUILD_FUZZERS OR SPACECURVE_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev
   xvfb libgl1-mesa-dri libpng-dev
   hyperfine
+  clang-14 libclang-rt-14-dev libomp-14-dev util-linux
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

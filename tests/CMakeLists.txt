@@ -57,12 +57,15 @@ spacecurve_test(test_planner
   planner/test_robust_method.cpp
   planner/test_general_curves.cpp
   planner/test_surface_method.cpp
-  planner/test_clearance_stage.cpp)
+  planner/test_clearance_stage.cpp
+  planner/test_fuzz_regressions.cpp)
 spacecurve_test(test_cli
   cli/test_cli.cpp
   cli/test_cli_convert.cpp
   cli/test_cli_config.cpp
-  cli/test_clearance_cli.cpp)
+  cli/test_clearance_cli.cpp
+  cli/test_bad_input_matrix.cpp
+  cli/test_determinism.cpp)
 add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)

@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "spacecurve: error: " << e.what() << " (see --help)\n";
+    std::cerr << "spacecurve: " << e.what() << "; expected the options of spacecurve render --help\n";
     return static_cast<int>(ExitCode::kUsage);
   }
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     tools::checkRenderCommand(options);
     draw(options);
   } catch (const Error& e) {
-    std::cerr << "spacecurve: error: " << e.what() << "\n";
+    std::cerr << "spacecurve: " << e.what() << "\n";
     return static_cast<int>(e.exitCode());
   } catch (const std::exception& e) {
     std::cerr << "spacecurve: internal error: " << e.what() << "\n";

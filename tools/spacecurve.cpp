@@ -6,6 +6,7 @@
 #include <pcl/console/print.h>
 
 #include "convert_command.h"
+#include "error_line.h"
 #include "fit_cylinder_command.h"
 #include "plan_command.h"
 #include "yaml_config.h"
@@ -49,10 +50,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const spacecurve::tools::ConfigFileError& e) {
-    std::cerr << "spacecurve: error: " << e.what() << "\n";
+    std::cerr << "spacecurve: " << e.what() << "\n";
     return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    std::cerr << "spacecurve: error: " << yaml->locate(e.what()) << " (see --help)\n";
+    // A value read from --config is named by its file and line; the rest as every other error.
+    const std::string located = yaml->locate(e.what());
+    std::cerr << (located != e.what() ? spacecurve::tools::lineWithExpectation(located, "expected a value as --help describes")
+                                      : spacecurve::tools::parseErrorLine(e))
+              << "\n";
     return static_cast<int>(ExitCode::kUsage);
   }
   if (plan->parsed()) plan_options.effective_config = spacecurve::tools::effectiveConfig(*plan, *yaml).dump();
@@ -66,10 +71,13 @@ int main(int argc, char** argv) {
   } catch (const spacecurve::tools::ReportedError& e) {  // spacecurve-render printed its own error line
     return static_cast<int>(e.exitCode());
   } catch (const spacecurve::Error& e) {
-    std::cerr << "spacecurve: error: " << yaml->locate(e.what()) << "\n";
+    const std::string located = yaml->locate(e.what());
+    std::cerr << (located != e.what() ? spacecurve::tools::lineWithExpectation(located, "expected a value as --help describes")
+                                      : spacecurve::tools::errorLine(e, plan->parsed() ? plan_options.input : fit_options.input))
+              << "\n";
     return static_cast<int>(e.exitCode());
   } catch (const std::exception& e) {
-    std::cerr << "spacecurve: internal error: " << e.what() << "\n";
+    std::cerr << "spacecurve: internal error: " << e.what() << "; expected no such error (please report it)\n";
     return static_cast<int>(ExitCode::kInternal);
   }
   return static_cast<int>(ExitCode::kOk);

@@ -140,7 +140,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
     if (e.length > 0.0) lengths.push_back(e.length);
   const double typical = median(lengths);
   if (!(typical > 0.0) && std::all_of(points.begin(), points.end(), [&](const auto& p) { return p == points[0]; }))
-    throw DegenerateError("all " + std::to_string(n) + " points are at the same place; they define no curve");
+    throw DegenerateError("all " + std::to_string(n) + " points are at the same place, they define no curve; expected points spread along a curve");
 
   // Separate curves: components of the forest without its too-long edges.
   DisjointSets sets(n);
@@ -162,10 +162,13 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
     }
   std::sort(result.curve_sizes.rbegin(), result.curve_sizes.rend());
   if (result.curve_sizes.size() > 1 && !config.keep_largest) {
+    // At most 10 sizes: one line, however many stray points a dense scan has.
     std::string sizes;
-    for (const std::size_t s : result.curve_sizes) sizes += (sizes.empty() ? "" : ", ") + std::to_string(s);
-    throw DataError("the points form " + std::to_string(result.curve_sizes.size()) +
-                    " separate curves (sizes " + sizes + "); --largest-curve keeps the biggest");
+    const std::size_t shown = std::min<std::size_t>(10, result.curve_sizes.size());
+    for (std::size_t k = 0; k < shown; ++k) sizes += (k == 0 ? "" : ", ") + std::to_string(result.curve_sizes[k]);
+    if (shown < result.curve_sizes.size()) sizes += " and " + std::to_string(result.curve_sizes.size() - shown) + " more";
+    throw DataError("the points form " + std::to_string(result.curve_sizes.size()) + " separate curves (sizes " +
+                    sizes + "); expected one curve, or --largest-curve to keep the biggest");
   }
   result.dropped = n - size_of[root];
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "spacecurve/common/coordinate_range.h"
 #include "spacecurve/common/error.h"
 #include "spacecurve/curves/curve_ordering.h"
 #include "spacecurve/curves/curve_sampler.h"
@@ -42,11 +43,11 @@ void PlannerConfig::validate() const {
   sampling.validate();
   if (smoothing < 0.0) throw ConfigError("smoothing must be >= 0 (0: interpolate)");
   if (max_angle_deg < 0.0 || max_angle_deg >= 180.0) throw ConfigError("max angle must be in [0, 180) degrees");
-  if (normalKind() == NormalKind::kSurface && !surface) throw ConfigError("--normal surface needs --surface-cloud");
+  if (normalKind() == NormalKind::kSurface && !surface) throw ConfigError("--normal: surface needs a scan; expected --surface-cloud scan.pcd with it");
   if (normalKind() == NormalKind::kCylinder && method == Method::kPaper)
-    throw ConfigError("--normal cylinder needs the recovered axis of --method robust");
+    throw ConfigError("--normal: cylinder needs the recovered axis; expected --method robust with it");
   if (project_to_surface && normalKind() != NormalKind::kSurface)
-    throw ConfigError("--project-to-surface needs --normal surface");
+    throw ConfigError("--project-to-surface: no surface to project onto; expected --normal surface (--surface-cloud) with it");
   if (!(outliers.max_sigmas > 0.0)) throw ConfigError("outlier sigmas must be > 0");
   if (duplicates.radius < 0.0) throw ConfigError("merge radius must be >= 0 (0 = automatic)");
   if (!(duplicates.spacing_fraction > 0.0)) throw ConfigError("merge spacing fraction must be > 0");
@@ -69,6 +70,8 @@ Points3 pick(const Points3& points, const std::vector<std::size_t>& indices) {
 
 PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   config.validate();
+  checkCoordinateRange(input.points);
+  if (config.surface) checkCoordinateRange(*config.surface);
   PlanResult result;
   PlanReport& report = result.report;
   report.input = input.source;
@@ -116,6 +119,14 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     axis = fit.model.axis;
   }
 
+  // Points that all coincide define no curve (and give the automatic merge radius 0, so none would merge).
+  if (!kept.empty()) {
+    const Eigen::Vector3d& first = input.points[kept.front()];
+    if (std::all_of(kept.begin(), kept.end(), [&](std::size_t i) { return input.points[i] == first; }))
+      throw DegenerateError("all " + std::to_string(kept.size()) +
+                            " points are at the same place, they define no curve; expected points spread along a curve");
+  }
+
   // Near-duplicates where views overlap become one target.
   config.progress("merging duplicates", 1, kStages);
   const filters::DuplicateMergeResult merged =
@@ -135,7 +146,8 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     throw DataError("fewer than " + std::to_string(config.min_targets) + " distinct targets after cleaning (" +
                     std::to_string(merged.points.size()) + " of " + std::to_string(input.points.size()) +
                     " points left: " + std::to_string(report.outliers.size()) + " outliers, " +
-                    std::to_string(merged.merged) + " duplicates)");
+                    std::to_string(merged.merged) + " duplicates); expected at least " +
+                    std::to_string(config.min_targets) + " distinct targets");
 
   // Order: the paper by angle about z; kRobust along the curve (helices, seams), travel counter-clockwise
   // about the recovered axis.
@@ -167,7 +179,7 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     targets = pick(merged.points, order.order.order);
     parameter = order.parameter;
     if (targets.size() < config.min_targets)
-      throw DataError("the largest curve has " + std::to_string(targets.size()) + " targets, fewer than " +
+      throw DataError("the largest curve has " + std::to_string(targets.size()) + " targets; expected at least " +
                       std::to_string(config.min_targets));
   }
   result.targets = targets;
@@ -238,10 +250,17 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     for (std::size_t i = 0; i < parts.size(); ++i) {
       if (worst[i] <= 1.0) continue;
       ok = false;
+      // A frame that still turns too far between 10^5 parts of one interval turns at a kink, where no
+      // amount of sampling helps (found by fuzz_planner: 24 rounds of 10^6 parts took minutes).
+      if (parts[i] >= 100000)
+        throw DataError("consecutive frames in target interval " + std::to_string(i) + " turn by " +
+                        std::to_string(worst[i] * config.max_angle_deg) + " degrees even " + std::to_string(parts[i]) +
+                        " parts apart (a kink); expected --smoothing or a larger --max-angle");
       const int wanted = static_cast<int>(std::min(std::ceil(parts[i] * std::max(1.2, 1.05 * worst[i])), 1e6));
       parts[i] = std::min(std::max(parts[i] + 1, wanted), 1000000);
     }
     if (ok) break;
+    curves::checkPoseCount(parts);
   }
   report.normal = normals.name();
   report.surface_ignored = config.surface && config.normalKind() != NormalKind::kSurface;

@@ -175,7 +175,7 @@ TEST_F(ClearanceCli, BadScenesAndToolsAreOneLineErrorsAndWriteNothing) {
     EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_EQ(r.err.rfind("spacecurve: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind("spacecurve: ", 0), 0u) << r.err;
     EXPECT_EQ(entries(dir_), before);  // no poses.csv, r.json, out.bt or temporary file
   }
   EXPECT_EQ(slurp(dir_ / "scene.xyz"), scene_before);

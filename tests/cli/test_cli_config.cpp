@@ -90,7 +90,7 @@ TEST_F(Config, BadFilesNameTheFileAndLine) {
     writeFile(dir_ / "plan.yaml", c.yaml);
     const CliRun run = runCli(dir_, "plan '" + sample_ + "' --config plan.yaml -o p.csv --report r.json");
     EXPECT_EQ(run.exit_code, c.exit_code) << run.err;
-    EXPECT_EQ(run.err.rfind("spacecurve: error: " + c.message, 0), 0u) << run.err;
+    EXPECT_EQ(run.err.rfind("spacecurve: " + c.message, 0), 0u) << run.err;
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
     EXPECT_EQ(entries(dir_), (std::set<std::string>{"plan.yaml"}));
   }

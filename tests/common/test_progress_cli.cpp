@@ -56,7 +56,7 @@ TEST_F(ProgressCli, QuietKeepsErrors) {
   const std::string command = "cd '" + dir_.string() + "' && '" SPACECURVE_CLI "' plan missing.tsv --quiet 2>stderr.txt";
   const int status = std::system(command.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 3);
-  EXPECT_EQ(slurp(dir_ / "stderr.txt").rfind("spacecurve: error: missing.tsv: no such file", 0), 0U);
+  EXPECT_EQ(slurp(dir_ / "stderr.txt").rfind("spacecurve: missing.tsv: no such file", 0), 0U);
 }
 
 }  // namespace

@@ -217,7 +217,7 @@ TEST_F(RenderPng, BadInputOneErrorNothingWritten) {
     const CliRun r = run(dir_, c.args);
     EXPECT_EQ(r.exit_code, c.exit_code) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
-    EXPECT_EQ(r.err.rfind("spacecurve: error: ", 0), 0U) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("spacecurve: ", 0), 0U) << c.args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << "\n" << r.err;
     EXPECT_EQ(entries(dir_), before) << c.args;
   }
@@ -228,7 +228,7 @@ TEST_F(RenderPng, NoDisplayAndNoXvfbIsOneClearError) {
   for (const char* args : {"render table1.tsv -o out.png", "plan table1.tsv -o poses.csv --png out.png"}) {
     const CliRun r = run(dir_, args, "env DISPLAY= PATH=/nonexistent");
     EXPECT_EQ(r.exit_code, 5) << args << "\n" << r.err;
-    EXPECT_EQ(r.err, "spacecurve: error: no X display ($DISPLAY is not set) and Xvfb could not be started; expected a "
+    EXPECT_EQ(r.err, "spacecurve: no X display ($DISPLAY is not set) and Xvfb could not be started; expected a "
                      "display or the package xvfb installed (scripts/install-deps.sh)\n")
         << args;
     EXPECT_EQ(entries(dir_), before) << args << ": nothing written, not even the pose CSV";
