@@ -30,7 +30,7 @@ void checkClearanceOptions(const ClearanceOptions& o, const std::vector<std::str
                            const std::vector<std::string>& outputs) {
   if (o.scene.empty()) return;
   if (!(o.resolution > 0.0) || !std::isfinite(o.resolution))
-    throw ConfigError(fmt::format("--resolution {}: expected an octree cell edge > 0 (input units)", o.resolution));
+    throw ConfigError(fmt::format("--resolution: {} is not a cell edge; expected an octree cell edge > 0 (input units)", o.resolution));
   o.config.validate();
   const auto same = [](const std::string& a, const std::string& b) {
     return std::filesystem::weakly_canonical(std::filesystem::absolute(a)) ==

@@ -2,6 +2,7 @@
 // std::from_chars (float fields as float, as PCL does), rows in parallel.
 #include "pcd_fast_reader.h"
 
+#include <cctype>
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -112,8 +113,11 @@ std::optional<PointSet> readPcdFast(const std::string& path) {
     const std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     if (line.empty() || line[0] == '#') continue;
+    // Anything unusual (a line starting with white space, a CR-only line) is for the checked PCL path,
+    // whose header check gives the exact error.
+    if (std::isspace(static_cast<unsigned char>(line[0]))) return std::nullopt;
     const auto t = tokens(line);
-    if (t.empty()) continue;
+    if (t.empty()) return std::nullopt;
     if (std::find(kKeywords.begin(), kKeywords.end(), t[0]) == kKeywords.end() || keys.count(t[0])) return std::nullopt;
     keys[t[0]] = std::vector<std::string_view>(t.begin() + 1, t.end());
   }

@@ -14,7 +14,7 @@ namespace spacecurve::poses {
 
 OccupancyOctree OccupancyOctree::fromPoints(const Points3& points, double resolution) {
   if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw ConfigError("resolution " + std::to_string(resolution) + ": expected a cell size > 0");
+    throw ConfigError("--resolution: " + std::to_string(resolution) + " is not a cell size; expected a cell size > 0");
   auto tree = std::make_unique<octomap::OcTree>(resolution);
   // One key per cell first (many points share a cell), then each occupied cell is set once, lazily, and
   // the inner nodes are updated in one pass: far cheaper than one updateNode per point.

@@ -18,7 +18,7 @@ double parseDegrees(const std::string& text, const std::string& whole) {
     used = 0;
   }
   if (used == 0 || used != text.size() || !std::isfinite(value))
-    throw ConfigError("--view '" + whole + "': expected iso, x, y, z, -x, -y, -z or AZIMUTH,ELEVATION in degrees");
+    throw ConfigError("--view: '" + whole + "' is not a view; expected iso, x, y, z, -x, -y, -z or AZIMUTH,ELEVATION in degrees");
   return value;
 }
 }  // namespace
@@ -49,10 +49,10 @@ ViewDirection parseView(const std::string& text) {
   if (text == "-z") return {90.0, -90.0};  // from below, +y up and +x to the left
   const std::size_t comma = text.find(',');
   if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
-    throw ConfigError("--view '" + text + "': expected iso, x, y, z, -x, -y, -z or AZIMUTH,ELEVATION in degrees");
+    throw ConfigError("--view: '" + text + "' is not a view; expected iso, x, y, z, -x, -y, -z or AZIMUTH,ELEVATION in degrees");
   ViewDirection view{parseDegrees(text.substr(0, comma), text), parseDegrees(text.substr(comma + 1), text)};
   if (view.elevation_deg < -90.0 || view.elevation_deg > 90.0)
-    throw ConfigError("--view '" + text + "': elevation " + text.substr(comma + 1) +
+    throw ConfigError("--view: '" + text + "' has elevation " + text.substr(comma + 1) +
                       " is out of range; expected degrees within [-90, 90]");
   return view;
 }
@@ -60,7 +60,7 @@ ViewDirection parseView(const std::string& text) {
 void RenderConfig::validate() const {
   auto checkSize = [](int value, const char* option) {
     if (value < kMinSize || value > kMaxSize)
-      throw ConfigError(std::string(option) + " " + std::to_string(value) + ": expected pixels within [" +
+      throw ConfigError(std::string(option) + ": " + std::to_string(value) + " is out of range; expected pixels within [" +
                         std::to_string(kMinSize) + ", " + std::to_string(kMaxSize) + "]");
   };
   checkSize(width, "--width");

@@ -227,10 +227,10 @@ std::vector<Row> rows() {
       {"fit output equal to the input", "in.csv", wave(), "fit-cylinder in.csv -o in.csv", 5, "is the input file"},
       {"report equal to the output", "in.csv", wave(), "plan in.csv -o out.csv --report ./out.csv", 5,
        "--report is the same file as --output"},
-      {"output is a folder", "in.csv", wave(), "plan in.csv -o sub", 5, "sub: is a folder; expected a file name",
+      {"output is a folder", "in.csv", wave(), "plan in.csv -o sub.csv", 5, "sub.csv: is a folder; expected a file name",
        [](const fs::path& d) {
          std::ofstream(d / "in.csv") << wave();
-         fs::create_directories(d / "sub");
+         fs::create_directories(d / "sub.csv");
        }},
   };
   return r;

@@ -2,6 +2,7 @@
 // across runs, across --threads 1 and 2, and across OMP_NUM_THREADS 1 and 2 with the default --threads 0,
 // for fit-cylinder and for plan with both methods. The dense inputs are large enough (> 16384 points) that
 // the blocked parallel loops really split into several blocks.
+#include <regex>
 #include <cmath>
 #include <random>
 #include <string>
@@ -60,7 +61,10 @@ void expectIdentical(const fs::path& dir, const std::string& command, const std:
     const CliRun run = runCli(dir, command + " " + threads, env);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     std::vector<std::string> bytes;
-    for (const auto& o : outputs) bytes.push_back(readFile(dir / o));
+    // The report echoes the options as given (its config section), --threads among them: that one line is
+    // the only difference allowed.
+    static const std::regex threads_echo("\n *\"threads\": [^\n]*");
+    for (const auto& o : outputs) bytes.push_back(std::regex_replace(readFile(dir / o), threads_echo, ""));
     for (const auto& b : bytes) ASSERT_FALSE(b.empty());
     if (first.empty()) {
       first = bytes;

@@ -98,7 +98,7 @@ TEST(TextAttributes, ReadByHeaderNameOnlyWhenAsked) {
     parseTextPoints("x y z r g b\n1 2 3 0 256 0\n", "c.txt", read);
     FAIL() << "a colour of 256 was accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "c.txt:2:9: colour '256' is out of range; expected an integer 0-255");
+    EXPECT_EQ(std::string(e.what()), "c.txt:2: column 9: colour '256' is out of range; expected an integer 0-255");
   }
 }
 

@@ -96,7 +96,7 @@ TEST_F(PoseCsvReader, BadFilesNameFileLineAndWhat) {
       {header, "header only"},
       {"x,y,z\n1,2,3\n", ":1: no column 'kx'"},
       {header + good + "0,0,0,0,1,2,3,1,0,0,0,1,0,0,0,1\n", ":3: 16 fields; expected 20"},
-      {header + "0,0,0,0,1,2,x3,1,0,0,0,1,0,0,0,1,1,0,0,0\n", ":2:13: 'x3' in column 'z'; expected a finite number"},
+      {header + "0,0,0,0,1,2,x3,1,0,0,0,1,0,0,0,1,1,0,0,0\n", ":2: column 13: 'x3' in column 'z'; expected a finite number"},
       {header + "0,0,0,0,1,2,3,2,0,0,0,1,0,0,0,1,1,0,0,0\n", ":2: frame axis k has length 2.000000; expected a unit vector"},
       {header + "0,0,0,0,1,2,inf,1,0,0,0,1,0,0,0,1,1,0,0,0\n", "expected a finite number"},
   };
