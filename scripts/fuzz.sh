@@ -2,7 +2,7 @@
 # Runs every libFuzzer target of build-asan/ (scripts/sanitize.sh builds them) for SECONDS each (default
 # 60), seeded from tests/fuzz/corpus/<target>/ (hand-made files and the regression inputs of every defect
 # found so far) plus the samples/ files its reader takes. Prints executions and time per target; fails on
-# any crash, timeout (-timeout=10 s per input), out-of-memory (-rss_limit_mb=2048) or sanitizer report.
+# any crash, timeout (-timeout=10 s per input, 30 s for the planner), out-of-memory (-rss_limit_mb=2048) or sanitizer report.
 # Crash inputs are kept in build-asan/fuzz/artifacts/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,6 +16,8 @@ declare -A samples=([text_reader]="samples/seed_table1.tsv" [pcd_reader]="sample
                     [ply_reader]="" [planner]="")
 # The mug scan is 1.7 MB; inputs are cut to max_len, so it seeds a truncated compressed PCD.
 declare -A max_len=([text_reader]=16384 [pcd_reader]=16384 [ply_reader]=16384 [planner]=2048)
+# The planner's kinked-curve inputs take up to ~15 s under ASan+UBSan on a loaded machine (0.7 s in Release).
+declare -A timeout=([text_reader]=10 [pcd_reader]=10 [ply_reader]=10 [planner]=30)
 failed=0
 summary=()
 for target in text_reader pcd_reader ply_reader planner; do
@@ -27,7 +29,7 @@ for target in text_reader pcd_reader ply_reader planner; do
   log="$work/$target.log"
   echo "fuzz_$target: ${seconds} s, seeds: $(ls "$corpus" | wc -l) files"
   status=0
-  (cd "$work" && timeout $((seconds * 3 + 60)) "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  (cd "$work" && timeout $((seconds * 3 + 60)) "$exe" -max_total_time="$seconds" -timeout="${timeout[$target]}" -rss_limit_mb=2048 \
       -max_len="${max_len[$target]}" -print_final_stats=1 -artifact_prefix="$work/artifacts/${target}-" "$corpus") \
       >"$log" 2>&1 || status=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")

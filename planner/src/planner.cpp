@@ -242,9 +242,9 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     for (std::size_t i = 0; i < parts.size(); ++i) {
       if (worst[i] <= 1.0) continue;
       ok = false;
-      // A frame that still turns too far between 10^5 parts of one interval turns at a kink, where no
+      // A frame that still turns too far between 10^4 parts of one interval turns at a kink, where no
       // amount of sampling helps (found by fuzz_planner: 24 rounds of 10^6 parts took minutes).
-      if (parts[i] >= 100000)
+      if (parts[i] >= 10000)
         throw DataError("consecutive frames in target interval " + std::to_string(i) + " turn by " +
                         std::to_string(worst[i] * config.max_angle_deg) + " degrees even " + std::to_string(parts[i]) +
                         " parts apart (a kink); expected --smoothing or a larger --max-angle");

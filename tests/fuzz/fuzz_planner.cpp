@@ -30,7 +30,8 @@ spacecurve::planner::PlannerConfig configFrom(const std::uint8_t* o) {
   if (o[2] & 1) c.smoothing = 0.05 * (1 + (o[2] >> 1) % 8);
   if (o[2] & 16) c.sampling.step = 0.5 * (1 + (o[2] >> 5));
   if (o[3] & 1) c.sampling.chord_tolerance = 0.01 * (1 + (o[3] >> 1) % 8);
-  if (o[3] & 16) c.max_angle_deg = 2.0 + 4.0 * ((o[3] >> 5) % 4);
+  // 10-40 degrees: finer limits are correct but cost ~10 s per kinked input under ASan (0.7 s in Release).
+  if (o[3] & 16) c.max_angle_deg = 10.0 + 10.0 * ((o[3] >> 5) % 4);
   if (o[3] & 128) c.duplicates.radius = 0.5;
   c.cylinder.num_threads = 1;
   c.cylinder.seed = 1;

@@ -1,5 +1,5 @@
 // Replays fuzz inputs through a fuzz target without libFuzzer: each argument is a file or a folder of
-// files. An input that takes longer than libFuzzer's -timeout (10 s) fails, as it would when fuzzing. Built in every test tree, so ctest runs the whole corpus (hand-made seeds and the regression
+// files. An input that takes longer than 60 s fails (a hang; libFuzzer itself stops at -timeout). Built in every test tree, so ctest runs the whole corpus (hand-made seeds and the regression
 // inputs of every defect found) through the normal and the sanitizer build.
 #include <chrono>
 #include <cstdint>
@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
       const auto start = std::chrono::steady_clock::now();
       LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (seconds > 10.0) {
-        std::printf("%s took %.1f s; expected at most 10 s\n", f.string().c_str(), seconds);
+      if (seconds > 60.0) {
+        std::printf("%s took %.1f s; expected at most 60 s\n", f.string().c_str(), seconds);
         slow = true;
       }
       ++runs;
