@@ -70,13 +70,16 @@ add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)
 
-# The CMake package: install into a temporary prefix, build and run samples/consumer/ against it.
+# The CMake package: install into a temporary prefix, build and run samples/consumer/ against it. Not in
+# the sanitizer tree: its library is instrumented, and a consumer built without the sanitizers cannot link it.
 find_program(SPACECURVE_CONSUMER_LAUNCHER ccache)
+if(NOT SPACECURVE_SANITIZE AND NOT SPACECURVE_BUILD_FUZZERS)
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer -DLAUNCHER=${SPACECURVE_CONSUMER_LAUNCHER}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
 set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
+endif()
 spacecurve_test(test_common
   common/test_point_grid.cpp
   common/test_progress_bar.cpp
