@@ -3,7 +3,8 @@
 # 60), seeded from tests/fuzz/corpus/<target>/ (hand-made files and the regression inputs of every defect
 # found so far) plus the samples/ files its reader takes. Prints executions and time per target; fails on
 # any crash, timeout (-timeout=10 s per input, 30 s for the planner), out-of-memory (-rss_limit_mb=2048) or sanitizer report.
-# Crash inputs are kept in build-asan/fuzz/artifacts/.
+# Crash inputs are kept in build-asan/fuzz/artifacts/. The seed is fixed (SPACECURVE_FUZZ_SEED, default 1)
+# and the corpus copied afresh, so a run repeats the inputs of the previous one (as far as its time reaches).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -29,7 +30,7 @@ for target in text_reader pcd_reader ply_reader planner; do
   log="$work/$target.log"
   echo "fuzz_$target: ${seconds} s, seeds: $(ls "$corpus" | wc -l) files"
   status=0
-  (cd "$work" && timeout $((seconds * 3 + 60)) "$exe" -max_total_time="$seconds" -timeout="${timeout[$target]}" -rss_limit_mb=2048 \
+  (cd "$work" && timeout $((seconds * 3 + 60)) "$exe" -seed="${SPACECURVE_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout="${timeout[$target]}" -rss_limit_mb=2048 \
       -max_len="${max_len[$target]}" -print_final_stats=1 -artifact_prefix="$work/artifacts/${target}-" "$corpus") \
       >"$log" 2>&1 || status=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
