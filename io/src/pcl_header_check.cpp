@@ -139,6 +139,19 @@ void checkPcdHeader(const std::string& path) {
   if (data == "ascii") {
     checkAsciiRows(in, path, number, points, values);
   } else if (data == "binary") {
+    {  // PCL's header parser reads on past DATA: a body whose first bytes spell a keyword (the legacy
+       // COLUMNS, or FIELDS) is parsed as a second field list and corrupts memory (fuzz_pcd_reader).
+      const std::streampos body = in.tellg();
+      char head[8] = {};
+      in.read(head, sizeof head);
+      const std::string start(head, static_cast<std::size_t>(in.gcount()));
+      in.clear();
+      in.seekg(body);
+      for (const char* keyword : {"COLUMNS", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "POINTS", "DATA"})
+        if (start.rfind(keyword, 0) == 0)
+          throw InputError(path, number + 1, 1, std::string("binary data starts with the header keyword ") + keyword +
+                                                    ", which PCL's reader would take as header; expected the binary body");
+    }
     const std::uint64_t have = remainingBytes(in, path);
     if (have < expected)
       throw InputError(path, 0, 0, "truncated binary PCD: header says " + std::to_string(points) + " points (" + std::to_string(expected) + " bytes), file has " + std::to_string(have) + "; expected the whole data block");

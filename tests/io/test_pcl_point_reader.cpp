@@ -159,4 +159,30 @@ TEST(PclSample, ReadsTheMugSceneAndCountsItsHoles) {
 }
 
 }  // namespace
+
+// Found by fuzz_pcd_reader (corpus/pcd_reader/regress_binary_body_starts_with_columns.pcd): PCL's header parser
+// reads on past "DATA binary", so a body starting with the legacy keyword COLUMNS became a second field list
+// and PCDReader::read crashed (SIGSEGV; allocation-size-too-big under ASan). With the same byte changed
+// ("XOLUMNS") PCL reads the file; the header check now refuses the keyword first. `convert` reads through
+// PCL (attributes), the planner through the memory-mapped path: both must give an error or points, no crash.
+TEST_F(PclPointReader, BinaryBodyStartingWithAHeaderKeywordIsAnErrorNotACrash) {
+  const std::string path =
+      std::string(SPACECURVE_SAMPLES_DIR) + "/../tests/fuzz/corpus/pcd_reader/regress_binary_body_starts_with_columns.pcd";
+  ReadOptions with_attributes;
+  with_attributes.attributes = true;
+  try {
+    readPoints(path, with_attributes);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":12: column 1: binary data starts with the header keyword COLUMNS"),
+              std::string::npos) << e.what();
+  }
+  EXPECT_NO_FATAL_FAILURE({
+    try {
+      readPoints(path);
+    } catch (const InputError&) {
+    }
+  });
+}
+
 }  // namespace spacecurve::io
