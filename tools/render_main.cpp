@@ -13,6 +13,15 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/progress_bar.h"
 #include "spacecurve/io/point_reader.h"
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+// The sanitizer tree (scripts/sanitize.sh): Mesa's DRI driver, which VTK loads through Xlib/GLX and unloads
+// again, leaves a few hundred bytes that LeakSanitizer reports from an "<unknown module>" at exit. Leak
+// checking is off for this program only; AddressSanitizer and UBSan still check everything it does.
+extern "C" int __lsan_is_turned_off() { return 1; }
+#endif
+#endif
 #include "spacecurve/io/pose_csv_reader.h"
 #include "spacecurve/planner/planner.h"
 #include "spacecurve/render/path_renderer.h"
