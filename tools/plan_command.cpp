@@ -117,11 +117,18 @@ void runPlan(PlanOptions& o) {
   }
   loadClearanceScene(o.clearance, o.config, o.cylinder.config.num_threads);
   o.config.validate();
-  planner::PlanResult result = planner::plan(input, o.config);
+  // The clearance covers the moves as written: with approach or retract moves it runs on those (its indices
+  // are then the CSV's rows), once, after them, instead of as the planner's last stage.
+  const bool extra_moves = o.exports.approach > 0.0 || o.exports.retract > 0.0;
+  planner::PlannerConfig plan_config = o.config;
+  if (extra_moves) plan_config.scene.reset();
+  planner::PlanResult result = planner::plan(input, plan_config);
   const ExportPath exported = buildExportPath(result.poses, o.exports);
-  // The clearance covers the moves as written, approach and retract included: its indices are the CSV's rows.
-  if (o.config.scene && exported.path.poses.size() != result.poses.size())
+  if (extra_moves && o.config.scene) {
     result.report.clearance = poses::checkClearance(exported.path.poses, *o.config.scene, o.config.clearance);
+    result.report.scene = o.config.scene->source();
+    result.report.scene_points = o.config.scene->sourcePoints();
+  }
   bar.finish();
 
   std::optional<io::AtomicFile> csv, report;

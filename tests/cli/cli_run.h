@@ -23,6 +23,11 @@ inline std::string readFile(const fs::path& path) {
   return s.str();
 }
 
+inline void writeFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
 /// FNV-1a 64 of a file's bytes: the input checksum the bad-input matrix compares before and after.
 inline std::uint64_t checksum(const fs::path& path) {
   std::uint64_t h = 1469598103934665603ull;
@@ -72,5 +77,8 @@ class Cli : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+/// The same fixture under the name the convert and config tests use.
+using TempDirTest = Cli;
 
 }  // namespace spacecurve::test

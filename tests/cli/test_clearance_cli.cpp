@@ -11,40 +11,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_run.h"
 #include "support/clearance_scene.h"
 
 namespace {
+using spacecurve::test::CliRun;
+using spacecurve::test::entries;
+using spacecurve::test::readFile;
+using spacecurve::test::runCli;
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CliResult {
-  int exit_code;
-  std::string out, err;
-};
-
-CliResult run(const fs::path& dir, const std::string& args) {
-  const fs::path out = dir.parent_path() / (dir.filename().string() + ".stdout");
-  const fs::path err = dir.parent_path() / (dir.filename().string() + ".stderr");
-  const std::string command =
-      "cd '" + dir.string() + "' && '" SPACECURVE_CLI "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  CliResult r{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out), slurp(err)};
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-std::set<std::string> entries(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
 
 class ClearanceCli : public ::testing::Test {
  protected:
@@ -94,12 +69,12 @@ std::vector<std::size_t> collidingIndices(const nlohmann::json& report) {
 constexpr const char* kTool = "--tool-radius 5 --tool-length 40";
 
 TEST_F(ClearanceCli, ReportsExactlyThePosesThatMeetTheBoxAndTheBtGivesTheSame) {
-  const CliResult first = run(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses.csv --report r1.json "
+  const CliRun first = runCli(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses.csv --report r1.json "
                                           "--scene scene.xyz --resolution 1 ") + kTool + " --octomap-out scene.bt");
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_NE(first.err.find("clearance: 8 of 72 poses collide"), std::string::npos) << first.err;
   ASSERT_TRUE(fs::exists(dir_ / "scene.bt"));
-  EXPECT_EQ(slurp(dir_ / "scene.bt").rfind("# Octomap OcTree binary file", 0), 0u);
+  EXPECT_EQ(readFile(dir_ / "scene.bt").rfind("# Octomap OcTree binary file", 0), 0u);
 
   // Ground truth from the written poses and the box alone.
   const auto poses = readPoses(dir_ / "poses.csv");
@@ -115,29 +90,29 @@ TEST_F(ClearanceCli, ReportsExactlyThePosesThatMeetTheBoxAndTheBtGivesTheSame) {
     if (gap < 0) expected.push_back(i);
   }
   ASSERT_EQ(expected.size(), 8u);
-  const nlohmann::json r1 = nlohmann::json::parse(slurp(dir_ / "r1.json"));
+  const nlohmann::json r1 = nlohmann::json::parse(readFile(dir_ / "r1.json"));
   EXPECT_EQ(collidingIndices(r1), expected);
   EXPECT_EQ(r1["clearance"]["checked_poses"], 72);
   EXPECT_EQ(r1["clearance"]["scene_points"], workpiece_.size() + box_.size());
 
   // The octree written, read back as the scene, without --resolution: the same answer.
-  const CliResult second = run(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses2.csv --report "
+  const CliRun second = runCli(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses2.csv --report "
                                            "r2.json --scene scene.bt ") + kTool);
   ASSERT_EQ(second.exit_code, 0) << second.err;
-  const nlohmann::json r2 = nlohmann::json::parse(slurp(dir_ / "r2.json"));
+  const nlohmann::json r2 = nlohmann::json::parse(readFile(dir_ / "r2.json"));
   EXPECT_EQ(r2["clearance"]["colliding_poses"], r1["clearance"]["colliding_poses"]);
   EXPECT_EQ(r2["clearance"]["occupied_cells"], r1["clearance"]["occupied_cells"]);
   EXPECT_EQ(r2["clearance"]["resolution"], 1.0);
-  EXPECT_EQ(slurp(dir_ / "poses2.csv"), slurp(dir_ / "poses.csv"));
+  EXPECT_EQ(readFile(dir_ / "poses2.csv"), readFile(dir_ / "poses.csv"));
 
   // The octree's resolution is its own: a different --resolution is an error.
-  const CliResult clash = run(dir_, std::string("plan targets.csv --method paper --scene scene.bt --resolution 2 ") + kTool);
+  const CliRun clash = runCli(dir_, std::string("plan targets.csv --method paper --scene scene.bt --resolution 2 ") + kTool);
   EXPECT_EQ(clash.exit_code, 2) << clash.err;
   EXPECT_NE(clash.err.find("--resolution 2: scene.bt has cells of 1"), std::string::npos) << clash.err;
 }
 
 TEST_F(ClearanceCli, CsvOnStdoutStaysCleanWithOctomapOut) {
-  const CliResult r = run(dir_, std::string("plan targets.csv --method paper --subdivisions 2 --scene scene.xyz ") + kTool +
+  const CliRun r = runCli(dir_, std::string("plan targets.csv --method paper --subdivisions 2 --scene scene.xyz ") + kTool +
                               " --octomap-out scene.bt");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("index,segment,", 0), 0u);
@@ -166,26 +141,26 @@ TEST_F(ClearanceCli, BadScenesAndToolsAreOneLineErrorsAndWriteNothing) {
       {"--scene scene.xyz --octomap-out scene.xyz", 5, "scene.xyz"},
       {"--scene scene.xyz --octomap-out r.json", 5, "--octomap-out is the same file as another output"},
   };
-  const std::string scene_before = slurp(dir_ / "scene.xyz");
+  const std::string scene_before = readFile(dir_ / "scene.xyz");
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);
     const auto before = entries(dir_);
     const std::string out = c.args.find("--octomap-out") == std::string::npos ? " --octomap-out out.bt" : "";
-    const CliResult r = run(dir_, "plan targets.csv --method paper -o poses.csv --report r.json " + c.args + out);
+    const CliRun r = runCli(dir_, "plan targets.csv --method paper -o poses.csv --report r.json " + c.args + out);
     EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind("spacecurve: ", 0), 0u) << r.err;
     EXPECT_EQ(entries(dir_), before);  // no poses.csv, r.json, out.bt or temporary file
   }
-  EXPECT_EQ(slurp(dir_ / "scene.xyz"), scene_before);
+  EXPECT_EQ(readFile(dir_ / "scene.xyz"), scene_before);
 }
 
 }  // namespace
 
 // Approach and retract moves are checked too, and the reported indices are the CSV's rows (74 of them).
 TEST_F(ClearanceCli, ApproachAndRetractMovesAreCheckedAsCsvRows) {
-  const CliResult r = run(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses.csv --report r.json "
+  const CliRun r = runCli(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses.csv --report r.json "
                                       "--scene scene.xyz --resolution 1 --approach 10 --retract 10 ") + kTool);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir_ / "poses.csv");
@@ -204,7 +179,7 @@ TEST_F(ClearanceCli, ApproachAndRetractMovesAreCheckedAsCsvRows) {
     if (gap < 0) expected.push_back(rows);
   }
   ASSERT_EQ(rows, 74u);
-  const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "r.json"));
+  const nlohmann::json report = nlohmann::json::parse(readFile(dir_ / "r.json"));
   EXPECT_EQ(report["clearance"]["checked_poses"], 74);
   EXPECT_EQ(collidingIndices(report), expected);
 }
@@ -212,10 +187,10 @@ TEST_F(ClearanceCli, ApproachAndRetractMovesAreCheckedAsCsvRows) {
 // A tool far longer than the scene, or far thinner than its cells, costs no more than a bounded cover.
 TEST_F(ClearanceCli, HugeOrThinToolsFinish) {
   for (const char* tool : {"--tool-radius 5 --tool-length 1e12", "--tool-radius 1e-6 --tool-length 40"}) {
-    const CliResult r = run(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses.csv --report r.json "
+    const CliRun r = runCli(dir_, std::string("plan targets.csv --method paper --subdivisions 2 -o poses.csv --report r.json "
                                         "--scene scene.xyz --resolution 1 ") + tool);
     ASSERT_EQ(r.exit_code, 0) << tool << ": " << r.err;
-    const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "r.json"));
+    const nlohmann::json report = nlohmann::json::parse(readFile(dir_ / "r.json"));
     EXPECT_EQ(report["clearance"]["checked_poses"], 72) << tool;
   }
 }

@@ -1,7 +1,7 @@
 // `spacecurve plan --config plan.yaml` and the help texts.
 #include <nlohmann/json.hpp>
 
-#include "support/cli_run.h"
+#include "cli/cli_run.h"
 
 namespace spacecurve::test {
 namespace {

@@ -9,7 +9,7 @@
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
 
-#include "support/cli_run.h"
+#include "cli/cli_run.h"
 
 namespace spacecurve::test {
 namespace {

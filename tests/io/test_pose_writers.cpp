@@ -359,7 +359,7 @@ TEST(PoseWriters, UrScriptRoundTripsThroughRotationVectorsAtPi) {
   const ToolPath path = stressPath();
   ExportConfig config;
   config.format = PoseFormat::kUrScript;
-  config.speed = 250;  // mm/s
+  config.speed = 130;  // mm/s (not 250: URScript's own default v is 0.25 m/s)
   config.accel = 1500;
   const std::string text = write(path, config);
   static const std::regex move(
@@ -374,7 +374,7 @@ TEST(PoseWriters, UrScriptRoundTripsThroughRotationVectorsAtPi) {
     for (int i = 0; i < 9; ++i) x[i] = std::stod(m[i + 1]);
     blend.push_back(x[8]);
     EXPECT_EQ(x[6], 1.5);   // m/s^2
-    EXPECT_EQ(x[7], 0.25);  // m/s
+    EXPECT_EQ(x[7], 0.13);  // m/s
     const Eigen::Vector3d r(x[3], x[4], x[5]);
     vectors.push_back(r);
     const Eigen::Matrix3d rotation = r.norm() == 0.0

@@ -10,9 +10,6 @@
 //
 //   bench_clearance [--sizes 100000,1000000,10000000] [--poses 10000] [--repeat 3] [--threads 2]
 //                   [--resolution 0.5] [--brute-max 10000000]
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -26,6 +23,7 @@
 #include <octomap/OcTree.h>
 
 #include "bench_args.h"
+#include "bench_process.h"
 #include "spacecurve/common/parallel.h"
 #include "spacecurve/poses/clearance_check.h"
 
@@ -180,28 +178,6 @@ Outcome runSize(std::size_t n, std::size_t q, int repeat, int threads, double re
   return o;
 }
 
-template <class F>
-Outcome isolated(F f) {
-  int fds[2];
-  if (pipe(fds) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fds[0]);
-    const Outcome o = f();
-    if (write(fds[1], &o, sizeof o) != static_cast<ssize_t>(sizeof o)) _exit(2);
-    _exit(0);
-  }
-  close(fds[1]);
-  Outcome o;
-  const bool got = read(fds[0], &o, sizeof o) == static_cast<ssize_t>(sizeof o);
-  close(fds[0]);
-  int status = 0;
-  struct rusage usage {};
-  wait4(pid, &status, 0, &usage);
-  if (!got) return {};
-  o.peak_kb = usage.ru_maxrss;
-  return o;
-}
 
 }  // namespace
 
@@ -219,7 +195,7 @@ int main(int argc, char** argv) {
               "peak RSS MB |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n");
   for (const std::size_t n : args.sizes) {
-    const Outcome o = isolated([&] { return runSize(n, q, args.repeat, args.threads, resolution, brute_max); });
+    const Outcome o = spacecurve::bench::isolated<Outcome>([&] { return runSize(n, q, args.repeat, args.threads, resolution, brute_max); });
     char brute[64] = "-", brute_ratio[64] = "-";
     if (o.brute_run) {
       std::snprintf(brute, sizeof brute, "%.3f", o.brute_s);

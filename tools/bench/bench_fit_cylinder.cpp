@@ -5,9 +5,6 @@
 // Each run is a forked child, so its peak memory (ru_maxrss) is its own. Prints a Markdown table.
 //
 //   bench_fit_cylinder [--sizes 100000,1000000,10000000] [--repeat 3] [--pcl-max 10000000] [--threads 2]
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -24,6 +21,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include "bench_args.h"
+#include "bench_process.h"
 #include "spacecurve/fitting/cylinder_segmentation.h"
 
 namespace {
@@ -125,29 +123,6 @@ Outcome runPcl(std::size_t n, int threads) {
   return o;
 }
 
-// Runs `f` in a child process; returns its outcome with the child's peak resident memory.
-template <class F>
-Outcome isolated(F f) {
-  int fds[2];
-  if (pipe(fds) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    close(fds[0]);
-    const Outcome o = f();
-    if (write(fds[1], &o, sizeof o) != static_cast<ssize_t>(sizeof o)) _exit(2);
-    _exit(0);
-  }
-  close(fds[1]);
-  Outcome o;
-  const bool got = read(fds[0], &o, sizeof o) == static_cast<ssize_t>(sizeof o);
-  close(fds[0]);
-  int status = 0;
-  struct rusage usage {};
-  wait4(pid, &status, 0, &usage);
-  if (!got) return {};
-  o.peak_kb = usage.ru_maxrss;
-  return o;
-}
 
 Outcome median(std::vector<Outcome> runs) {
   std::sort(runs.begin(), runs.end(), [](const Outcome& a, const Outcome& b) { return a.seconds < b.seconds; });
@@ -171,8 +146,8 @@ int main(int argc, char** argv) {
   for (const std::size_t n : sizes) {
     std::vector<Outcome> ours, theirs;
     for (int r = 0; r < repeat; ++r) {  // interleaved, so machine noise hits both alike
-      ours.push_back(isolated([&] { return runSpacecurve(n, threads); }));
-      if (n <= pcl_max) theirs.push_back(isolated([&] { return runPcl(n, threads); }));
+      ours.push_back(spacecurve::bench::isolated<Outcome>([&] { return runSpacecurve(n, threads); }));
+      if (n <= pcl_max) theirs.push_back(spacecurve::bench::isolated<Outcome>([&] { return runPcl(n, threads); }));
     }
     const Outcome a = median(ours);
     const Outcome b = theirs.empty() ? Outcome{} : median(theirs);
