@@ -82,6 +82,7 @@ set_tests_properties(package_consumer PROPERTIES TIMEOUT 600)
 endif()
 spacecurve_test(test_common
   common/test_point_grid.cpp
+  common/test_kd_tree.cpp
   common/test_progress_bar.cpp
   common/test_progress_cli.cpp)
 target_link_libraries(test_common PRIVATE util)  # openpty

@@ -1,6 +1,7 @@
 #include "spacecurve/common/kd_tree.h"
 
 #include <cmath>
+#include <limits>
 
 #include <nanoflann.hpp>
 
@@ -15,6 +16,23 @@ struct CloudAdaptor {
   bool kdtree_get_bbox(Box&) const {
     return false;
   }
+};
+
+/// A nanoflann result set that appends every point within the ball to `out`: no pairs, no sort.
+struct VisitWithin {
+  double squared_radius;
+  std::vector<std::size_t>* out;
+  void init() {}
+  void clear() {}
+  std::size_t size() const { return 0; }
+  bool full() const { return true; }
+  bool addPoint(double squared_distance, std::size_t index) {
+    if (squared_distance <= squared_radius) out->push_back(index);
+    return true;
+  }
+  // nanoflann keeps a point only when its distance is below worstDist(): the next double up makes that
+  // "at most squared_radius", so a point exactly on the sphere counts (the searches are inclusive).
+  double worstDist() const { return std::nextafter(squared_radius, std::numeric_limits<double>::infinity()); }
 };
 
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CloudAdaptor>,
@@ -51,10 +69,19 @@ std::vector<KdTree3::Neighbour> KdTree3::within(const Eigen::Vector3d& query, do
   std::vector<std::pair<std::size_t, double>> matches;
   nanoflann::SearchParams params;
   params.sorted = true;
-  impl_->tree.radiusSearch(query.data(), radius * radius, matches, params);
+  // Inclusive: nanoflann's radius search is strict, so it gets the next double above radius^2.
+  impl_->tree.radiusSearch(query.data(), std::nextafter(radius * radius, std::numeric_limits<double>::infinity()),
+                           matches, params);
   out.reserve(matches.size());
   for (const auto& [index, squared] : matches) out.push_back({index, std::sqrt(squared)});
   return out;
+}
+
+void KdTree3::indicesWithin(const Eigen::Vector3d& query, double radius, std::vector<std::size_t>& out) const {
+  out.clear();
+  if (impl_->adaptor.points->empty()) return;
+  VisitWithin set{radius * radius, &out};
+  impl_->tree.findNeighbors(set, query.data(), nanoflann::SearchParams());
 }
 
 }  // namespace spacecurve

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/kd_tree.h"
 #include "spacecurve/common/parallel.h"
 
 #include <Eigen/Geometry>
-#include <nanoflann.hpp>
 
 namespace spacecurve::poses {
 
@@ -46,51 +46,10 @@ CellTest testCell(const Eigen::Vector3d& c, const Eigen::Vector3d& p, const Eige
   return {false, t >= 0.0 && t <= tool_length && radial <= tool_radius, distance};
 }
 
-namespace {
-
-struct CellAdaptor {
-  const Points3* points;
-  std::size_t kdtree_get_point_count() const { return points->size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][static_cast<int>(dim)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
-
-using CellTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, CellAdaptor>, CellAdaptor, 3,
-                                                     std::size_t>;
-
-/// A nanoflann result set that hands every cell within the ball to `visit` at once: no list, no sort.
-template <class Visit>
-struct VisitWithin {
-  double squared_radius;
-  Visit& visit;
-  void init() {}
-  void clear() {}
-  std::size_t size() const { return 0; }
-  bool full() const { return true; }
-  bool addPoint(double squared_distance, std::size_t index) {
-    if (squared_distance <= squared_radius) visit(index);
-    return true;
-  }
-  double worstDist() const { return squared_radius; }
-};
-
-}  // namespace
-
+// The index of the occupied cell centres: the project's k-d tree, visited ball by ball without lists.
 struct ClearanceCheck::Index {
-  explicit Index(const Points3& points) : adaptor{&points}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
-    if (!points.empty()) tree.buildIndex();
-  }
-  template <class Visit>
-  void forEachWithin(const Eigen::Vector3d& centre, double radius, Visit&& visit) const {
-    if (adaptor.points->empty()) return;
-    VisitWithin<Visit> set{radius * radius, visit};
-    tree.findNeighbors(set, centre.data(), nanoflann::SearchParams());
-  }
-  CellAdaptor adaptor;
-  CellTree tree;
+  explicit Index(const Points3& points) : tree(points) {}
+  KdTree3 tree;
 };
 
 ClearanceCheck::ClearanceCheck(const OccupancyOctree& scene, const ClearanceConfig& config)
@@ -141,13 +100,15 @@ ClearanceResult ClearanceCheck::check(const std::vector<Pose>& poses) const {
     const Eigen::Vector3d b = poses[i].b().normalized();
     double best = std::numeric_limits<double>::infinity();
     bool inside = false;
+    thread_local std::vector<std::size_t> cells;  // reused: no allocation per ball once it has grown
     auto visit = [&](const Eigen::Vector3d& centre, double radius) {
-      index_->forEachWithin(centre, radius, [&](std::size_t index) {
+      index_->tree.indicesWithin(centre, radius, cells);
+      for (const std::size_t index : cells) {
         const CellTest cell = testCell(centres_[index], p, b, r, length, result.contact_radius);
-        if (cell.contact) return;
+        if (cell.contact) continue;
         inside = inside || cell.inside;
         if (cell.distance <= r) best = std::min(best, cell.distance);
-      });
+      }
     };
     for (std::size_t j = 0; j < balls; ++j) visit(p + (t0 + (static_cast<double>(j) + 0.5) * step) * b, ball_radius);
     if (cap_at_contact) visit(p, r * slack);

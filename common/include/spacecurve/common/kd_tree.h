@@ -35,6 +35,9 @@ class KdTree3 {
   std::vector<Neighbour> nearest(const Eigen::Vector3d& query, std::size_t k) const;
   /// All points within `radius` of `query` (inclusive), nearest first.
   std::vector<Neighbour> within(const Eigen::Vector3d& query, double radius) const;
+  /// The indices of every point within `radius` of `query` (inclusive), in no particular order, into `out`
+  /// (cleared first; its capacity is reused, so a caller that keeps `out` allocates nothing per query).
+  void indicesWithin(const Eigen::Vector3d& query, double radius, std::vector<std::size_t>& out) const;
 
  private:
   struct Impl;
