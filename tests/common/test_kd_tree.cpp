@@ -58,7 +58,8 @@ TEST(KdTree3, VisitingAndListingSearchesAgreeWithBruteForce) {
   std::vector<std::size_t> found;
   tree.indicesWithin({0, 0, 0}, 2.0, found);
   EXPECT_NE(std::find(found.begin(), found.end(), points.size() - 1), found.end());
-  const KdTree3 empty(Points3{});
+  const Points3 none;  // the tree keeps a pointer to its points: they must outlive it
+  const KdTree3 empty(none);
   empty.indicesWithin({0, 0, 0}, 1.0, found);
   EXPECT_TRUE(found.empty());
 }

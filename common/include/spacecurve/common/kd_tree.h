@@ -26,7 +26,9 @@ class KdTree3 {
     double distance;
   };
 
+  /// Indexes `points`, which it refers to and does not copy: they must outlive the tree.
   explicit KdTree3(const Points3& points);
+  explicit KdTree3(Points3&&) = delete;  // a temporary would dangle
   ~KdTree3();
   KdTree3(const KdTree3&) = delete;
   KdTree3& operator=(const KdTree3&) = delete;
