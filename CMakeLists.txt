@@ -73,6 +73,7 @@ add_library(spacecurve
   io/src/octree_file.cpp
   io/src/pose_csv_reader.cpp
   filters/src/merge_duplicates.cpp
+  filters/src/grid_thinning.cpp
   filters/src/radial_outlier_rule.cpp
   filters/src/filters_instantiate.cpp
   fitting/src/spline_fitting.cpp

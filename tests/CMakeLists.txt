@@ -27,6 +27,7 @@ spacecurve_test(test_io
 target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)
 spacecurve_test(test_filters
   filters/test_merge_duplicates.cpp
+  filters/test_grid_thinning.cpp
   filters/test_duplicate_merge.cpp
   filters/test_radial_outlier_rule.cpp)
 spacecurve_test(test_fitting

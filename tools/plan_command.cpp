@@ -44,6 +44,12 @@ CLI::App* addPlanCommand(CLI::App& app, PlanOptions& o) {
   cmd->add_option("--merge-radius", o.config.duplicates.radius,
                   "Merge points closer than this (input units); 0 = 0.2 x target spacing")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--dense-points", o.config.dense_points,
+                  "More points than this kept after outlier removal: thin to one target per grid cell (0: never)")
+      ->capture_default_str();
+  cmd->add_option("--thin-cell", o.config.thinning.cell,
+                  "Dense input: grid cell edge (input units); 0 = the finest with at most 50,000 occupied cells")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--outlier-sigmas", o.config.outliers.max_sigmas,
                   "--method paper: radial outlier cut in robust sigmas (1.4826 MAD)")
       ->check(CLI::PositiveNumber)->capture_default_str();
@@ -159,11 +165,19 @@ void runPlan(PlanOptions& o) {
 
   const planner::PlanReport& r = result.report;
   if (o.quiet) return;  // --quiet: no summary lines (errors are still printed)
+  const std::string cleaning =
+      r.thinning ? fmt::format("thinned to {} targets (cell {:.4g}; {} stray point(s) dropped)", r.targets,
+                               r.thinning->cell, r.thinning->dropped_points) +
+                       (r.curve_dropped > 0 && !o.config.largest_curve
+                            ? fmt::format(", {} target(s) in {} stray curve(s) dropped", r.curve_dropped, r.curve_sizes.size() - 1)
+                            : std::string())
+                 : fmt::format("{} duplicate(s) merged (radius {:.4g}), {} targets", r.duplicates_merged, r.merge_radius,
+                               r.targets);
   std::cerr << fmt::format(
-      "spacecurve plan: {} points read, {} outlier(s) removed, {} duplicate(s) merged (radius {:.4g}), {} targets, "
-      "{}, {} poses -> {}{}; largest tangent correction {:.4g} deg\n",
-      r.points_read, r.outliers.size(), r.duplicates_merged, r.merge_radius, r.targets, r.closed ? "closed" : "open",
-      r.poses, o.output.empty() ? "stdout" : o.output, o.report.empty() ? "" : "; report -> " + o.report,
+      "spacecurve plan: {} points read, {} outlier(s) removed, {}, {}, {} poses -> {}{}; largest tangent correction "
+      "{:.4g} deg\n",
+      r.points_read, r.outliers_removed, cleaning, r.closed ? "closed" : "open", r.poses,
+      o.output.empty() ? "stdout" : o.output, o.report.empty() ? "" : "; report -> " + o.report,
       r.max_tangent_correction_deg);
   if (const std::string line = exportSummary(o.exports, exported, o.output); !line.empty()) std::cerr << line << "\n";
   std::cerr << clearanceSummary(r);

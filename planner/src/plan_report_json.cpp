@@ -43,6 +43,31 @@ nlohmann::ordered_json clearanceJson(const PlanReport& r) {
   j["colliding_poses"] = list;
   return j;
 }
+
+// The dense path: counts, no per-point lists (a report listing millions of merged points is unusable).
+nlohmann::ordered_json thinningJson(const ThinningReport& t, std::size_t merged) {
+  nlohmann::ordered_json j;
+  j["rule"] = "dense input: one target per occupied grid cell, the centroid of its points; cells with fewer than "
+              "min_count points (min_fraction of the median cell) dropped as strays; separate curves under "
+              "stray_curve_fraction of the largest dropped";
+  j["points"] = t.points;
+  j["cell"] = t.cell;
+  j["cell_automatic"] = t.cell_automatic;
+  if (t.cell_automatic) {
+    j["max_cells"] = t.max_cells;
+    j["min_cell_sigmas"] = t.min_cell_sigmas;
+    j["cross_sigma"] = t.cross_sigma;
+  }
+  j["cells"] = t.cells;
+  j["median_points_per_cell"] = t.median_count;
+  j["min_fraction"] = t.min_fraction;
+  j["min_count"] = t.min_count;
+  j["dropped_cells"] = t.dropped_cells;
+  j["dropped_points"] = t.dropped_points;
+  j["merged"] = merged;
+  j["stray_curve_fraction"] = t.stray_curve_fraction;
+  return j;
+}
 }  // namespace
 
 nlohmann::ordered_json vectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -82,7 +107,8 @@ std::string reportToJson(const PlanReport& r) {
     outliers["rule"] = "|distance to the recovered cylinder| > threshold";
   }
   outliers["threshold"] = r.outlier_threshold;
-  outliers["removed"] = r.outliers.size();
+  outliers["removed"] = r.outliers_removed;
+  if (r.outliers.size() < r.outliers_removed) outliers["listed"] = r.outliers.size();  // the first, by index
   outliers["points"] = nlohmann::ordered_json::array();
   for (const auto& o : r.outliers)
     outliers["points"].push_back({{"index", o.index},
@@ -96,13 +122,17 @@ std::string reportToJson(const PlanReport& r) {
     j["cylinder"] = cyl;
   }
   j["outliers"] = outliers;
-  nlohmann::ordered_json duplicates;
-  duplicates["radius"] = r.merge_radius;
-  duplicates["radius_automatic"] = r.merge_radius_automatic;
-  if (r.merge_radius_automatic) duplicates["target_spacing"] = r.target_spacing;
-  duplicates["merged"] = r.duplicates_merged;
-  duplicates["groups"] = r.merged_groups;
-  j["duplicates"] = duplicates;
+  if (r.thinning) {
+    j["thinning"] = thinningJson(*r.thinning, r.duplicates_merged);
+  } else {
+    nlohmann::ordered_json duplicates;
+    duplicates["radius"] = r.merge_radius;
+    duplicates["radius_automatic"] = r.merge_radius_automatic;
+    if (r.merge_radius_automatic) duplicates["target_spacing"] = r.target_spacing;
+    duplicates["merged"] = r.duplicates_merged;
+    duplicates["groups"] = r.merged_groups;
+    j["duplicates"] = duplicates;
+  }
   j["targets"] = r.targets;
   j["closed"] = r.closed;
   j["largest_gap"] = r.largest_gap;

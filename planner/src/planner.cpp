@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <string>
 
 #include "spacecurve/common/coordinate_range.h"
 #include "spacecurve/common/error.h"
@@ -49,6 +51,8 @@ void PlannerConfig::validate() const {
   if (project_to_surface && normalKind() != NormalKind::kSurface)
     throw ConfigError("--project-to-surface: no surface to project onto; expected --normal surface (--surface-cloud) with it");
   if (!(outliers.max_sigmas > 0.0)) throw ConfigError("outlier sigmas must be > 0");
+  thinning.validate();
+  if (!(stray_curve_fraction >= 0.0 && stray_curve_fraction <= 1.0)) throw ConfigError("stray curve fraction must be in [0, 1]");
   if (duplicates.radius < 0.0) throw ConfigError("merge radius must be >= 0 (0 = automatic)");
   if (!(duplicates.spacing_fraction > 0.0)) throw ConfigError("merge spacing fraction must be > 0");
   if (!(max_closing_gap > 0.0)) throw ConfigError("max closing gap must be > 0");
@@ -64,6 +68,63 @@ Points3 pick(const Points3& points, const std::vector<std::size_t>& indices) {
   out.reserve(indices.size());
   for (const std::size_t i : indices) out.push_back(points[i]);
   return out;
+}
+
+// Counted always, listed up to kMaxListedOutliers (a dense scan's millions would make the report unusable).
+void addOutlier(PlanReport& report, const RemovedOutlier& outlier) {
+  ++report.outliers_removed;
+  if (report.outliers.size() < kMaxListedOutliers) report.outliers.push_back(outlier);
+}
+
+// The sparse path: near-duplicates merged, each merged group listed by input index.
+Points3 mergeTargets(const Points3& points, const std::vector<std::size_t>& kept,
+                     const filters::DuplicateMergeConfig& config, PlanReport& report) {
+  filters::DuplicateMergeResult merged = filters::mergeDuplicates(pick(points, kept), config);
+  report.merge_radius = merged.radius;
+  report.merge_radius_automatic = merged.radius_automatic;
+  report.target_spacing = merged.spacing;
+  report.duplicates_merged = merged.merged;
+  for (const auto& cluster : merged.clusters) {
+    if (cluster.size() < 2) continue;
+    std::vector<std::size_t> members;
+    for (const std::size_t k : cluster) members.push_back(kept[k]);
+    report.merged_groups.push_back(members);
+  }
+  return std::move(merged.points);
+}
+
+// The dense path: one target per grid cell, the cells of stray points dropped; counts only in the report.
+Points3 thinTargets(const Points3& points, const std::vector<std::size_t>* kept, const PlannerConfig& config,
+                    PlanReport& report) {
+  filters::GridThinningResult thin = filters::gridThin(points, kept, config.thinning);
+  ThinningReport& t = report.thinning.emplace();
+  t.points = thin.input_points;
+  t.cell = thin.cell;
+  t.cell_automatic = thin.cell_automatic;
+  t.max_cells = config.thinning.max_cells;
+  t.min_cell_sigmas = config.thinning.min_cell_sigmas;
+  t.cross_sigma = thin.cross_sigma;
+  t.cells = thin.cells;
+  t.median_count = thin.median_count;
+  t.min_fraction = config.thinning.min_fraction;
+  t.min_count = thin.min_count;
+  t.dropped_cells = thin.dropped_cells;
+  t.dropped_points = thin.dropped_points;
+  t.stray_curve_fraction = config.stray_curve_fraction;
+  report.duplicates_merged = thin.input_points - thin.dropped_points - thin.points.size();
+  return std::move(thin.points);
+}
+
+// The dense path keeps the largest curve when every other one is a small cluster of strays.
+void checkStrayCurves(const std::vector<std::size_t>& sizes, double fraction) {
+  if (sizes.size() < 2 || static_cast<double>(sizes[1]) < fraction * static_cast<double>(sizes[0])) return;
+  std::string list;
+  const std::size_t shown = std::min<std::size_t>(10, sizes.size());
+  for (std::size_t k = 0; k < shown; ++k) list += (k == 0 ? "" : ", ") + std::to_string(sizes[k]);
+  if (shown < sizes.size()) list += " and " + std::to_string(sizes.size() - shown) + " more";
+  throw DataError("the thinned targets form " + std::to_string(sizes.size()) + " separate curves (sizes " + list +
+                  "), the second not a few strays (under " + std::to_string(fraction * 100.0) +
+                  " % of the largest); expected one curve, or --largest-curve to keep the biggest");
 }
 
 }  // namespace
@@ -83,27 +144,26 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
   // Gross outliers. kPaper: radius about z far from the median radius (the paper's cylinder stands on z).
   // kRobust: off the recovered cylinder's surface.
   std::vector<std::size_t> kept;
+  bool all_kept = false;  // kSurface: every point, without an index list
   Axis axis = Axis::z();
   const bool has_axis = config.normalKind() != NormalKind::kSurface;
   constexpr std::size_t kStages = 5;  // for the progress hook: outliers, duplicates, order, spline, poses
   config.progress(config.method == Method::kRobust && has_axis ? "fitting the cylinder" : "removing outliers", 0, kStages);
   if (config.method == Method::kPaper) {
-    const filters::RadialOutlierResult radial = filters::findRadialOutliers(input.points, config.outliers);
+    filters::RadialOutlierResult radial = filters::findRadialOutliers(input.points, config.outliers);
     report.outlier_rule = config.outliers;
     report.median_radius = radial.median_radius;
     report.radius_sigma = radial.sigma;
     report.outlier_threshold = radial.threshold;
     for (const std::size_t i : radial.outliers)
-      report.outliers.push_back({i, input.points[i], radial.radius[i] - radial.median_radius,
-                                 std::abs(radial.radius[i] - radial.median_radius) / radial.sigma});
-    kept = radial.inliers;
+      addOutlier(report, {i, input.points[i], radial.radius[i] - radial.median_radius,
+                          std::abs(radial.radius[i] - radial.median_radius) / radial.sigma});
+    kept = std::move(radial.inliers);
     axis = config.outliers.axis;
   } else if (config.normalKind() == NormalKind::kSurface) {
-    // Any surface: no axis to recover; the targets are kept as measured (duplicates still merge).
-    kept.resize(input.points.size());
-    for (std::size_t i = 0; i < kept.size(); ++i) kept[i] = i;
+    all_kept = true;  // any surface: no axis to recover; the targets are kept as measured (duplicates still merge)
   } else {
-    const fitting::CylinderFitResult fit = fitting::fitCylinder(input.points, nullptr, config.cylinder);
+    fitting::CylinderFitResult fit = fitting::fitCylinder(input.points, nullptr, config.cylinder);
     report.cylinder = fit.model;
     report.cylinder_hypotheses = fit.hypotheses;
     report.outlier_threshold = fit.model.threshold;
@@ -113,41 +173,46 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     for (std::size_t i = 0; i < input.points.size(); ++i) {
       if (inlier[i]) continue;
       const double d = fit.model.signedDistance(input.points[i]);
-      report.outliers.push_back({i, input.points[i], d, std::abs(d) / sigma});
+      addOutlier(report, {i, input.points[i], d, std::abs(d) / sigma});
     }
-    kept = fit.inliers;
+    kept = std::move(fit.inliers);
     axis = fit.model.axis;
   }
+  const std::size_t kept_count = all_kept ? input.points.size() : kept.size();
+  const auto keptPoint = [&](std::size_t j) -> const Eigen::Vector3d& { return input.points[all_kept ? j : kept[j]]; };
 
   // Points that all coincide define no curve (and give the automatic merge radius 0, so none would merge).
-  if (!kept.empty()) {
-    const Eigen::Vector3d& first = input.points[kept.front()];
-    if (std::all_of(kept.begin(), kept.end(), [&](std::size_t i) { return input.points[i] == first; }))
-      throw DegenerateError("all " + std::to_string(kept.size()) +
+  if (kept_count > 0) {
+    std::size_t j = 1;
+    while (j < kept_count && keptPoint(j) == keptPoint(0)) ++j;
+    if (j == kept_count)
+      throw DegenerateError("all " + std::to_string(kept_count) +
                             " points are at the same place, they define no curve; expected points spread along a curve");
   }
 
-  // Near-duplicates where views overlap become one target.
-  config.progress("merging duplicates", 1, kStages);
-  const filters::DuplicateMergeResult merged =
-      filters::mergeDuplicates(pick(input.points, kept), config.duplicates);
-  report.merge_radius = merged.radius;
-  report.merge_radius_automatic = merged.radius_automatic;
-  report.target_spacing = merged.spacing;
-  report.duplicates_merged = merged.merged;
-  for (const auto& cluster : merged.clusters) {
-    if (cluster.size() < 2) continue;
-    std::vector<std::size_t> members;
-    for (const std::size_t k : cluster) members.push_back(kept[k]);
-    report.merged_groups.push_back(members);
+  // Sparse input: near-duplicates where views overlap become one target. Dense input: one target per grid
+  // cell, without per-point lists (memory: the cells, not the points).
+  const bool dense = config.dense_points > 0 && kept_count > config.dense_points;
+  config.progress(dense ? "thinning the dense points" : "merging duplicates", 1, kStages);
+  Points3 candidates;
+  if (dense) {
+    candidates = thinTargets(input.points, all_kept ? nullptr : &kept, config, report);
+  } else {
+    if (all_kept) {
+      kept.resize(input.points.size());
+      std::iota(kept.begin(), kept.end(), std::size_t{0});
+    }
+    candidates = mergeTargets(input.points, kept, config.duplicates, report);
   }
-  report.targets = merged.points.size();
-  if (merged.points.size() < config.min_targets)
+  std::vector<std::size_t>().swap(kept);
+  report.targets = candidates.size();
+  if (candidates.size() < config.min_targets)
     throw DataError("fewer than " + std::to_string(config.min_targets) + " distinct targets after cleaning (" +
-                    std::to_string(merged.points.size()) + " of " + std::to_string(input.points.size()) +
-                    " points left: " + std::to_string(report.outliers.size()) + " outliers, " +
-                    std::to_string(merged.merged) + " duplicates); expected at least " +
-                    std::to_string(config.min_targets) + " distinct targets");
+                    std::to_string(candidates.size()) + " of " + std::to_string(input.points.size()) +
+                    " points left: " + std::to_string(report.outliers_removed) + " outliers, " +
+                    std::to_string(report.duplicates_merged) + " duplicates" +
+                    (dense ? ", " + std::to_string(report.thinning->dropped_points) + " stray points" : std::string()) +
+                    "); expected at least " + std::to_string(config.min_targets) + " distinct targets");
 
   // Order: the paper by angle about z; kRobust along the curve (helices, seams), travel counter-clockwise
   // about the recovered axis.
@@ -160,23 +225,24 @@ PlanResult plan(const io::PointSet& input, const PlannerConfig& config) {
     ordering.axis = axis;
     ordering.closure = config.closure;
     ordering.max_closing_gap = config.max_closing_gap;
-    const curves::CurveOrder order = curves::orderByAngle(merged.points, ordering);
+    const curves::CurveOrder order = curves::orderByAngle(candidates, ordering);
     report.closed = order.closed;
     report.largest_gap = order.largest_gap;
     report.median_step = order.median_step;
-    targets = pick(merged.points, order.order);
+    targets = pick(candidates, order.order);
   } else {
     curves::CurveOrderingConfig ordering;
     ordering.closure = config.closure;
-    ordering.keep_largest = config.largest_curve;
+    ordering.keep_largest = config.largest_curve || dense;  // dense: stray curves are checked below
     if (has_axis) ordering.axis = axis;
-    const curves::CurveOrderingResult order = curves::orderAlongCurve(merged.points, ordering);
+    const curves::CurveOrderingResult order = curves::orderAlongCurve(candidates, ordering);
+    if (dense && !config.largest_curve) checkStrayCurves(order.curve_sizes, config.stray_curve_fraction);
     report.closed = order.order.closed;
     report.largest_gap = order.order.largest_gap;
     report.median_step = order.order.median_step;
     report.curve_sizes = order.curve_sizes;
     report.curve_dropped = order.dropped;
-    targets = pick(merged.points, order.order.order);
+    targets = pick(candidates, order.order.order);
     parameter = order.parameter;
     if (targets.size() < config.min_targets)
       throw DataError("the largest curve has " + std::to_string(targets.size()) + " targets; expected at least " +

@@ -12,6 +12,7 @@
 #include "spacecurve/common/types.h"
 #include "spacecurve/curves/angle_ordering.h"
 #include "spacecurve/curves/curve_sampler.h"
+#include "spacecurve/filters/grid_thinning.h"
 #include "spacecurve/filters/merge_duplicates.h"
 #include "spacecurve/filters/radial_outlier_rule.h"
 #include "spacecurve/fitting/cylinder_fit.h"
@@ -51,7 +52,15 @@ struct PlannerConfig {
   Method method = Method::kRobust;
   fitting::CylinderFitConfig cylinder;     ///< kRobust: the axis recovery; its inliers are the targets
   filters::RadialOutlierConfig outliers;   ///< kPaper: radial outlier rule about z
-  filters::DuplicateMergeConfig duplicates;
+  filters::DuplicateMergeConfig duplicates;  ///< the sparse path's duplicate merging
+  /// Dense input: with more points kept after the outlier stage than this, the kept points are thinned to
+  /// one target per grid cell (filters::gridThin) instead of merged, and separate curves much smaller than
+  /// the largest are dropped as strays. 0: never thin.
+  std::size_t dense_points = 200000;
+  filters::GridThinningConfig thinning;    ///< the dense path's grid (default: at most 50,000 cells)
+  /// Dense path: a separate curve with fewer targets than this fraction of the largest curve's is a
+  /// cluster of stray points and is dropped; a larger one is an error unless `largest_curve`.
+  double stray_curve_fraction = 0.01;
   curves::Closure closure = curves::Closure::kAuto;
   double max_closing_gap = 3.0;            ///< angle ordering: see curves::AngleOrderingConfig
   std::optional<OrderMethod> order;        ///< default: kAngle for kPaper, kGeneral for kRobust
@@ -95,6 +104,25 @@ struct RemovedOutlier {
   double sigmas;      ///< |deviation| / robust sigma
 };
 
+/// The report lists at most this many removed outliers (the first by input index); it counts them all.
+inline constexpr std::size_t kMaxListedOutliers = 10000;
+
+/// \brief The dense path's thinning (PlannerConfig::dense_points), from filters::GridThinningResult.
+struct ThinningReport {
+  std::size_t points = 0;         ///< kept points thinned
+  double cell = 0.0;              ///< grid cell edge
+  bool cell_automatic = false;
+  std::size_t max_cells = 0;      ///< the automatic cell's limit
+  double min_cell_sigmas = 0.0;   ///< the automatic cell's floor, in cross-section sigmas
+  double cross_sigma = 0.0;       ///< the kept points' measured spread across the curve
+  std::size_t cells = 0;          ///< occupied cells
+  std::size_t median_count = 0;   ///< points in the median occupied cell
+  double min_fraction = 0.0;      ///< of the median cell's points: min_count
+  std::size_t min_count = 0;      ///< fewer points than this: a cell of strays, dropped
+  std::size_t dropped_cells = 0, dropped_points = 0;
+  double stray_curve_fraction = 0.0;
+};
+
 /// \brief What each stage did.
 struct PlanReport {
   std::string input;
@@ -107,17 +135,19 @@ struct PlanReport {
   std::size_t cylinder_hypotheses = 0;
   /// kRobust: angle between each pose's normal and eq. (3)'s z-axis projection at the same point.
   double max_normal_difference_deg = 0.0, median_normal_difference_deg = 0.0;
-  std::vector<RemovedOutlier> outliers;
+  std::size_t outliers_removed = 0;
+  std::vector<RemovedOutlier> outliers;  ///< the first kMaxListedOutliers of them, by input index
+  std::optional<ThinningReport> thinning;  ///< the dense path: set instead of the duplicate merging below
   double merge_radius = 0.0, target_spacing = 0.0;
   bool merge_radius_automatic = false;
   std::size_t duplicates_merged = 0;
-  std::vector<std::vector<std::size_t>> merged_groups;  ///< input indices merged into one target
+  std::vector<std::vector<std::size_t>> merged_groups;  ///< input indices merged into one target (sparse path)
   std::size_t targets = 0;
   bool closed = false;
   double largest_gap = 0.0, median_step = 0.0;
   OrderMethod order = OrderMethod::kAngle;
   std::vector<std::size_t> curve_sizes;  ///< general ordering: points of each separate curve found
-  std::size_t curve_dropped = 0;         ///< targets left out with largest_curve
+  std::size_t curve_dropped = 0;         ///< targets left out with largest_curve, or as stray curves (dense path)
   fitting::Parameterization parameterization = fitting::Parameterization::kCentripetal;
   double smoothing = 0.0;
   curves::SamplingConfig sampling;
