@@ -59,7 +59,8 @@ spacecurve_test(test_planner
   planner/test_general_curves.cpp
   planner/test_surface_method.cpp
   planner/test_clearance_stage.cpp
-  planner/test_fuzz_regressions.cpp)
+  planner/test_fuzz_regressions.cpp
+  planner/test_dense_path.cpp)
 spacecurve_test(test_cli
   cli/test_cli.cpp
   cli/test_cli_convert.cpp
