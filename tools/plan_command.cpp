@@ -168,8 +168,8 @@ void runPlan(PlanOptions& o) {
   const std::string cleaning =
       r.thinning ? fmt::format("thinned to {} targets (cell {:.4g}; {} stray point(s) dropped)", r.targets,
                                r.thinning->cell, r.thinning->dropped_points) +
-                       (r.curve_dropped > 0 && !o.config.largest_curve
-                            ? fmt::format(", {} target(s) in {} stray curve(s) dropped", r.curve_dropped, r.curve_sizes.size() - 1)
+                       (r.curve_dropped > 0
+                            ? fmt::format(", {} target(s) of {} smaller curve(s) dropped", r.curve_dropped, r.curve_sizes.size() - 1)
                             : std::string())
                  : fmt::format("{} duplicate(s) merged (radius {:.4g}), {} targets", r.duplicates_merged, r.merge_radius,
                                r.targets);
