@@ -115,7 +115,8 @@ void runPlan(PlanOptions& o) {
   io::ReadOptions read_options;
   read_options.columns = splitCommas(o.columns);
   read_options.progress = bar.hook();
-  const io::PointSet input = io::readPoints(o.input, read_options);
+  io::PointSet input = io::readPoints(o.input, read_options);
+  std::vector<std::size_t>().swap(input.group);  // the planner needs only group_count: 8 bytes a point less
   if (!o.surface_cloud.empty()) {
     io::PointSet scan = io::readPoints(o.surface_cloud);
     if (!o.config.surface_normals.viewpoint && scan.viewpoint) o.config.surface_normals.viewpoint = scan.viewpoint;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <sstream>
 #include <string>
 
 #include "spacecurve/common/coordinate_range.h"
@@ -122,8 +123,10 @@ void checkStrayCurves(const std::vector<std::size_t>& sizes, double fraction) {
   const std::size_t shown = std::min<std::size_t>(10, sizes.size());
   for (std::size_t k = 0; k < shown; ++k) list += (k == 0 ? "" : ", ") + std::to_string(sizes[k]);
   if (shown < sizes.size()) list += " and " + std::to_string(sizes.size() - shown) + " more";
+  std::ostringstream percent;
+  percent << fraction * 100.0;
   throw DataError("the thinned targets form " + std::to_string(sizes.size()) + " separate curves (sizes " + list +
-                  "), the second not a few strays (under " + std::to_string(fraction * 100.0) +
+                  "), the second too big for strays (under " + percent.str() +
                   " % of the largest); expected one curve, or --largest-curve to keep the biggest");
 }
 

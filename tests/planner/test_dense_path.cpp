@@ -137,7 +137,8 @@ TEST(DensePath, TwoSeamsAreStillAnErrorOrTheLargestIsPlanned) {
     plan(toSet(points), denseConfig(2));
     FAIL() << "expected a DataError";
   } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("2 separate curves"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("2 separate curves (sizes "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(under 1 % of the largest)"), std::string::npos) << e.what();
   }
   PlannerConfig largest = denseConfig(2);
   largest.largest_curve = true;
