@@ -27,6 +27,7 @@ spacecurve_test(test_io
 target_link_libraries(test_io PRIVATE nlohmann_json::nlohmann_json)
 spacecurve_test(test_filters
   filters/test_merge_duplicates.cpp
+  filters/test_grid_thinning.cpp
   filters/test_duplicate_merge.cpp
   filters/test_radial_outlier_rule.cpp)
 spacecurve_test(test_fitting
@@ -58,14 +59,16 @@ spacecurve_test(test_planner
   planner/test_general_curves.cpp
   planner/test_surface_method.cpp
   planner/test_clearance_stage.cpp
-  planner/test_fuzz_regressions.cpp)
+  planner/test_fuzz_regressions.cpp
+  planner/test_dense_path.cpp)
 spacecurve_test(test_cli
   cli/test_cli.cpp
   cli/test_cli_convert.cpp
   cli/test_cli_config.cpp
   cli/test_clearance_cli.cpp
   cli/test_bad_input_matrix.cpp
-  cli/test_determinism.cpp)
+  cli/test_determinism.cpp
+  cli/test_cli_dense.cpp)
 add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)
