@@ -50,14 +50,15 @@ function(spacecurve_warnings target)
 endfunction()
 
 set(SPACECURVE_MODULES common io filters fitting curves poses planner render)
-add_library(spacecurve
+# The library's code but the part that needs PCL's I/O (libpcl_io, which pulls in VTK, OpenNI, libusb, ...):
+# compiled once, linked into both the library and the command line. io/src/pcl_io.h is the seam.
+add_library(spacecurve_core OBJECT
   common/src/kd_tree.cpp
   common/src/progress_bar.cpp
   common/src/point_grid.cpp
   io/src/atomic_file.cpp
   io/src/point_reader.cpp
   io/src/text_point_reader.cpp
-  io/src/pcl_point_reader.cpp
   io/src/pcd_fast_reader.cpp
   io/src/pcl_header_check.cpp
   io/src/pose_csv.cpp
@@ -105,19 +106,34 @@ add_library(spacecurve
   render/src/render_config.cpp
   render/src/path_scene.cpp
 )
+# The sources that need libpcl_io; in the library (linked) and in the CLI's module tools/spacecurve_pcl_io.
+set(SPACECURVE_PCL_IO_SOURCES io/src/pcl_point_reader.cpp io/src/pcl_point_writer.cpp)
+# spacecurve::spacecurve, the library of find_package(spacecurve): the core plus PCL's I/O linked normally.
+add_library(spacecurve $<TARGET_OBJECTS:spacecurve_core> ${SPACECURVE_PCL_IO_SOURCES} io/src/pcl_io_linked.cpp)
 add_library(spacecurve::spacecurve ALIAS spacecurve)
-foreach(module ${SPACECURVE_MODULES})
-  target_include_directories(spacecurve PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${module}/include>)
+# The PCL components the core needs (no io; with --as-needed only libpcl_common stays in a program).
+set(SPACECURVE_CORE_PCL_LIBRARIES ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES})
+# Usage requirements, the same for the core (which compiles the code) and the library (which consumers link).
+foreach(target spacecurve_core spacecurve)
+  foreach(module ${SPACECURVE_MODULES})
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${module}/include>)
+  endforeach()
+  # PCL's headers are not ours to warn about. PCL's imported targets (pcl_common, ...) carry its include dirs
+  # and definitions, so the installed package need not name them.
+  target_include_directories(${target} SYSTEM PUBLIC "$<BUILD_INTERFACE:${PCL_INCLUDE_DIRS}>")
+  target_include_directories(${target} SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
+  spacecurve_warnings(${target})
 endforeach()
-# PCL's headers are not ours to warn about. PCL's imported targets (pcl_common, ...) carry its include dirs
-# and definitions, so the installed package need not name them.
-target_include_directories(spacecurve SYSTEM PUBLIC "$<BUILD_INTERFACE:${PCL_INCLUDE_DIRS}>")
-target_include_directories(spacecurve SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(spacecurve_core PUBLIC Eigen3::Eigen ${SPACECURVE_CORE_PCL_LIBRARIES} OpenMP::OpenMP_CXX
+                      PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt octomap octomath)
 target_link_libraries(spacecurve PUBLIC Eigen3::Eigen ${PCL_LIBRARIES} OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt octomap octomath)
-spacecurve_warnings(spacecurve)
+# The circle scoring loop takes std::sqrt of sums of squares (never negative): without errno, the
+# compiler vectorises it. sqrt stays correctly rounded, so results do not change.
+set_source_files_properties(fitting/src/cylinder_hypotheses.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 include(cmake/spacecurve_package.cmake)
 if(SPACECURVE_BUILD_FUZZERS)
   # Coverage instrumentation for the fuzzers; the sanitizer runtime provides its hooks for the tests too.
+  target_compile_options(spacecurve_core PRIVATE -fsanitize=fuzzer-no-link)
   target_compile_options(spacecurve PRIVATE -fsanitize=fuzzer-no-link)
 endif()
 

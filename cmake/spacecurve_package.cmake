@@ -9,6 +9,7 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${SPACECURVE_GENERATED_I
 target_include_directories(spacecurve PUBLIC
   $<BUILD_INTERFACE:${SPACECURVE_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(spacecurve_core PUBLIC $<BUILD_INTERFACE:${SPACECURVE_GENERATED_INCLUDE_DIR}>)
 
 install(TARGETS spacecurve EXPORT spacecurveTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,9 +1,36 @@
 add_executable(spacecurve_cli spacecurve.cpp plan_command.cpp fit_cylinder_command.cpp cylinder_options.cpp convert_command.cpp yaml_config.cpp export_options.cpp
   clearance_options.cpp surface_fit_options.cpp error_line.cpp)
 set_target_properties(spacecurve_cli PROPERTIES OUTPUT_NAME spacecurve)
-target_link_libraries(spacecurve_cli PRIVATE spacecurve::spacecurve CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
+# Not spacecurve::spacecurve: the core without PCL's I/O, which comes from the module below when a file
+# needs it (io/src/pcl_io.h), so that start-up maps no VTK, OpenNI, libusb, ... (about 60 libraries).
+target_link_libraries(spacecurve_cli PRIVATE spacecurve_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json yaml-cpp
+                      ${CMAKE_DL_LIBS})
+# Only the libraries the program calls stay in its dynamic section (the default of some distributions only).
+target_link_options(spacecurve_cli PRIVATE LINKER:--as-needed)
 spacecurve_warnings(spacecurve_cli)
 install(TARGETS spacecurve_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# PCL's I/O for the command line: a module dlopen-ed on first need (PLY, PCL-only PCD, writing PCD). Beside
+# the program in the build tree, in <libdir>/spacecurve/ when installed; the program looks in both.
+set(SPACECURVE_PCL_IO_MODULE_DIR ${CMAKE_INSTALL_LIBDIR}/spacecurve)
+file(RELATIVE_PATH SPACECURVE_PLUGIN_RELDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${SPACECURVE_PCL_IO_MODULE_DIR})
+list(TRANSFORM SPACECURVE_PCL_IO_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE pcl_io_sources)
+add_library(spacecurve_pcl_io MODULE ${pcl_io_sources} ${PROJECT_SOURCE_DIR}/io/src/pcl_io_plugin.cpp)
+set_target_properties(spacecurve_pcl_io PROPERTIES PREFIX "" SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+foreach(module ${SPACECURVE_MODULES})
+  target_include_directories(spacecurve_pcl_io PRIVATE ${PROJECT_SOURCE_DIR}/${module}/include)
+endforeach()
+target_include_directories(spacecurve_pcl_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(spacecurve_pcl_io PRIVATE Eigen3::Eigen ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
+target_link_options(spacecurve_pcl_io PRIVATE LINKER:--as-needed)
+spacecurve_warnings(spacecurve_pcl_io)
+install(TARGETS spacecurve_pcl_io LIBRARY DESTINATION ${SPACECURVE_PCL_IO_MODULE_DIR})
+target_sources(spacecurve_cli PRIVATE ${PROJECT_SOURCE_DIR}/io/src/pcl_io_loader.cpp)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/io/src/pcl_io_loader.cpp TARGET_DIRECTORY spacecurve_cli PROPERTIES
+  COMPILE_DEFINITIONS "SPACECURVE_PCL_IO_MODULE=\"spacecurve_pcl_io.so\";SPACECURVE_PLUGIN_RELDIR=\"${SPACECURVE_PLUGIN_RELDIR}\"")
+add_dependencies(spacecurve_cli spacecurve_pcl_io)
 # Pictures (`render`, `plan --png`) and --quiet: option parsing only, no VTK.
 target_sources(spacecurve_cli PRIVATE render_options.cpp render_command.cpp render_launcher.cpp plan_png.cpp)
 

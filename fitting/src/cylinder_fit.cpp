@@ -156,16 +156,14 @@ std::vector<Candidate> searchAxisDirections(const Points3& points, const std::ve
   const auto coarse = detail::directionGrid(centre, cap, config.directions, spacing);
   limits.threshold = base + 0.5 * shape.diagonal * std::sin(0.7 * spacing);
   const auto rough = detail::searchDirections(points, scoring, coarse, 3.0 * spacing, limits, 12, hypotheses);
-  std::vector<Candidate> fine;
+  // The fine searches around each rough candidate run in one parallel loop.
+  std::vector<detail::DirectionGroup> groups;
   for (const Candidate& c : rough) {
     double fine_spacing = 0.0;
-    const auto around = detail::directionGrid(c.cylinder.axis.direction, 1.5 * spacing, 200, fine_spacing);
-    detail::HypothesisLimits fine_limits = limits;
-    fine_limits.threshold = base + 0.5 * shape.diagonal * std::sin(0.7 * fine_spacing);
-    const auto best = detail::searchDirections(points, scoring, around, 0.0, fine_limits, 1, hypotheses);
-    fine.insert(fine.end(), best.begin(), best.end());
+    auto around = detail::directionGrid(c.cylinder.axis.direction, 1.5 * spacing, 200, fine_spacing);
+    groups.push_back({std::move(around), base + 0.5 * shape.diagonal * std::sin(0.7 * fine_spacing)});
   }
-  return fine;
+  return detail::searchDirectionGroups(points, scoring, groups, limits, hypotheses);
 }
 
 }  // namespace

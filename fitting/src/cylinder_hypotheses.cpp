@@ -40,32 +40,64 @@ struct Scored {
   std::size_t inliers = 0;
 };
 
-// MSAC over projected points; stops early once it cannot beat `bound`.
-Scored scoreCircle(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d& centre, double radius,
-                   double threshold, double bound) {
-  Scored s;
-  s.score = 0.0;
+// The projected sample, structure of arrays (the scoring loop below runs over x and y separately).
+struct Projected {
+  std::vector<double> x, y;
+};
+
+// MSAC over projected points: the sum, in point order, of min(e^2, threshold^2), e = |q - centre| - radius;
+// infinity when that sum exceeds `bound`. Points outside the ring radius +- threshold contribute exactly
+// threshold^2 (the ring is widened by a relative 1e-9, so every point near its edges takes the exact test);
+// they are counted first, without square roots, in blocks. Contributions are >= 0 and float addition is
+// monotone, so the ordered sum is at least the ordered sum of the `out` terms threshold^2 alone, which is
+// out * threshold^2 to a relative (out + 1) * 2^-53: once out * threshold^2 exceeds bound by more than
+// that, the ordered sum exceeds `bound` too. Hypotheses that pass are summed exactly in point order, so the
+// score is bit-identical to the plain loop; most hypotheses of a direction are rejected by the count.
+Scored scoreCircle(const Projected& q, const Eigen::Vector2d& centre, double radius, double threshold,
+                   double bound) {
+  constexpr std::size_t kBlock = 16;
   const double t2 = threshold * threshold;
-  // Points clearly outside the ring radius +- threshold are outliers without a square root: the band is
-  // widened by a relative 1e-9, so every point near its edges still takes the exact test below.
+  const std::size_t m = q.x.size();
+  const double cut = bound * (1.0 + 4.0 * static_cast<double>(m + 1) * std::numeric_limits<double>::epsilon());
   const double outer = (radius + threshold) * (radius + threshold) * (1.0 + 1e-9);
   const double inner = radius > threshold ? (radius - threshold) * (radius - threshold) * (1.0 - 1e-9) : -1.0;
-  for (const auto& p : q) {
-    const double d2 = (p - centre).squaredNorm();
+  const double cx = centre.x(), cy = centre.y();
+  const double* const qx = q.x.data();
+  const double* const qy = q.y.data();
+  std::size_t out = 0;
+  std::size_t begin = 0;
+  for (; begin + kBlock <= m; begin += kBlock) {  // a fixed trip count, no branches: vectorised
+    for (std::size_t k = begin; k < begin + kBlock; ++k) {
+      const double dx = qx[k] - cx, dy = qy[k] - cy;
+      const double d2 = dx * dx + dy * dy;
+      out += static_cast<std::size_t>((d2 > outer) | (d2 < inner));
+    }
+    if (static_cast<double>(out) * t2 > cut) return {};
+  }
+  for (std::size_t k = begin; k < m; ++k) {
+    const double dx = qx[k] - cx, dy = qy[k] - cy;
+    const double d2 = dx * dx + dy * dy;
+    out += static_cast<std::size_t>((d2 > outer) | (d2 < inner));
+  }
+  if (static_cast<double>(out) * t2 > cut) return {};
+  Scored s;
+  s.score = 0.0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double dx = qx[k] - cx, dy = qy[k] - cy;
+    const double d2 = dx * dx + dy * dy;
     if (d2 > outer || d2 < inner) {
       s.score += t2;
-      if (s.score > bound) return {std::numeric_limits<double>::infinity(), 0};
-      continue;
-    }
-    const double e = std::sqrt(d2) - radius;
-    const double e2 = e * e;
-    if (e2 <= t2) {
-      s.score += e2;
-      ++s.inliers;
     } else {
-      s.score += t2;
+      const double e = std::sqrt(d2) - radius;
+      const double e2 = e * e;
+      if (e2 <= t2) {
+        s.score += e2;
+        ++s.inliers;
+      } else {
+        s.score += t2;
+      }
     }
-    if (s.score > bound) return {std::numeric_limits<double>::infinity(), 0};
+    if (s.score > bound) return {};
   }
   return s;
 }
@@ -106,45 +138,97 @@ std::vector<Eigen::Vector3d> directionGrid(const Eigen::Vector3d& centre, double
   return out;
 }
 
+namespace {
+
+// The best circle of the sample projected along `direction`: an adaptive RANSAC of 3-point circles,
+// its random stream seeded by `index` (the direction's place in its grid).
+Candidate searchDirection(const Points3& points, const std::vector<std::size_t>& sample,
+                          const Eigen::Vector3d& direction, std::size_t index, const HypothesisLimits& limits,
+                          std::size_t& tried) {
+  const std::size_t m = sample.size();
+  const Eigen::Vector3d d = direction.normalized();
+  const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
+  Projected q;
+  q.x.resize(m);
+  q.y.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    q.x[k] = points[sample[k]].dot(e1);
+    q.y[k] = points[sample[k]].dot(e2);
+  }
+  const double threshold = limits.threshold;
+  SplitMix64 rng(limits.seed ^ (0x9E3779B97F4A7C15ull * (index + 1)));
+  Candidate out;
+  out.score = std::numeric_limits<double>::infinity();
+  int needed = limits.max_iterations;
+  for (int it = 0; it < needed; ++it) {
+    ++tried;
+    const std::size_t a = rng.below(m), b = rng.below(m), c = rng.below(m);
+    if (a == b || b == c || a == c) continue;
+    Eigen::Vector2d centre;
+    double radius = 0.0;
+    if (!circleThrough({q.x[a], q.y[a]}, {q.x[b], q.y[b]}, {q.x[c], q.y[c]}, centre, radius)) continue;
+    if (radius < limits.radius_min || radius > limits.radius_max) continue;
+    const Scored s = scoreCircle(q, centre, radius, threshold, out.score);
+    if (s.score < out.score) {
+      out.score = s.score;
+      out.inliers = s.inliers;
+      out.threshold = threshold;
+      out.cylinder.axis.direction = d;
+      out.cylinder.axis.point = centre.x() * e1 + centre.y() * e2;
+      out.cylinder.radius = radius;
+      needed = neededIterations(static_cast<double>(s.inliers) / m, 3, limits.confidence, limits.max_iterations);
+    }
+  }
+  return out;
+}
+
+// searchDirection for every direction of every group, all in one parallel loop (directions differ in cost:
+// dynamic schedule). Each result depends only on its group and index, so it is the same for any thread count.
+std::vector<std::vector<Candidate>> searchAll(const Points3& points, const std::vector<std::size_t>& sample,
+                                              const std::vector<DirectionGroup>& groups,
+                                              const HypothesisLimits& limits, std::size_t& hypotheses) {
+  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (group, index)
+  std::vector<std::vector<Candidate>> best(groups.size());
+  std::vector<std::vector<std::size_t>> tried(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    best[g].resize(groups[g].directions.size());
+    tried[g].assign(groups[g].directions.size(), 0);
+    for (std::size_t i = 0; i < groups[g].directions.size(); ++i) jobs.emplace_back(g, i);
+  }
+  const int threads = std::max(1, resolveThreads(limits.num_threads));
+  const auto count = static_cast<std::ptrdiff_t>(jobs.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 8) if (threads > 1 && count > 16)
+  for (std::ptrdiff_t j = 0; j < count; ++j) {
+    const auto [g, i] = jobs[static_cast<std::size_t>(j)];
+    HypothesisLimits own = limits;
+    own.threshold = groups[g].threshold;
+    best[g][i] = searchDirection(points, sample, groups[g].directions[i], i, own, tried[g][i]);
+  }
+  for (const auto& group : tried)
+    for (const std::size_t t : group) hypotheses += t;
+  return best;
+}
+
+}  // namespace
+
 std::vector<Candidate> searchDirections(const Points3& points, const std::vector<std::size_t>& sample,
                                         const std::vector<Eigen::Vector3d>& directions, double min_separation,
                                         const HypothesisLimits& limits, std::size_t keep,
                                         std::size_t& hypotheses) {
-  std::vector<Candidate> best(directions.size());
-  std::vector<std::size_t> tried(directions.size(), 0);
-  const std::size_t m = sample.size();
-  parallelFor(directions.size(), limits.num_threads, [&](std::size_t di) {
-    const Eigen::Vector3d d = directions[di].normalized();
-    const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
-    std::vector<Eigen::Vector2d> q(m);
-    for (std::size_t k = 0; k < m; ++k) q[k] = Eigen::Vector2d(points[sample[k]].dot(e1), points[sample[k]].dot(e2));
-    const double threshold = limits.threshold;
-    SplitMix64 rng(limits.seed ^ (0x9E3779B97F4A7C15ull * (di + 1)));
-    Candidate& out = best[di];
-    out.score = std::numeric_limits<double>::infinity();
-    int needed = limits.max_iterations;
-    for (int it = 0; it < needed; ++it) {
-      ++tried[di];
-      const std::size_t a = rng.below(m), b = rng.below(m), c = rng.below(m);
-      if (a == b || b == c || a == c) continue;
-      Eigen::Vector2d centre;
-      double radius = 0.0;
-      if (!circleThrough(q[a], q[b], q[c], centre, radius)) continue;
-      if (radius < limits.radius_min || radius > limits.radius_max) continue;
-      const Scored s = scoreCircle(q, centre, radius, threshold, out.score);
-      if (s.score < out.score) {
-        out.score = s.score;
-        out.inliers = s.inliers;
-        out.threshold = threshold;
-        out.cylinder.axis.direction = d;
-        out.cylinder.axis.point = centre.x() * e1 + centre.y() * e2;
-        out.cylinder.radius = radius;
-        needed = neededIterations(static_cast<double>(s.inliers) / m, 3, limits.confidence, limits.max_iterations);
-      }
-    }
-  });
-  for (const std::size_t t : tried) hypotheses += t;
-  return keepDistinct(std::move(best), keep, min_separation);
+  auto best = searchAll(points, sample, {DirectionGroup{directions, limits.threshold}}, limits, hypotheses);
+  return keepDistinct(std::move(best.front()), keep, min_separation);
+}
+
+std::vector<Candidate> searchDirectionGroups(const Points3& points, const std::vector<std::size_t>& sample,
+                                             const std::vector<DirectionGroup>& groups,
+                                             const HypothesisLimits& limits, std::size_t& hypotheses) {
+  auto best = searchAll(points, sample, groups, limits, hypotheses);
+  std::vector<Candidate> out;
+  for (auto& group : best) {
+    const auto kept = keepDistinct(std::move(group), 1, 0.0);
+    out.insert(out.end(), kept.begin(), kept.end());
+  }
+  return out;
 }
 
 std::vector<Candidate> pairsWithNormals(const Points3& points, const std::vector<std::size_t>& sample,

@@ -38,6 +38,19 @@ std::vector<Candidate> searchDirections(const Points3& points, const std::vector
                                         const HypothesisLimits& limits, std::size_t keep,
                                         std::size_t& hypotheses);
 
+/// Directions searched together, scored at one threshold.
+struct DirectionGroup {
+  std::vector<Eigen::Vector3d> directions;
+  double threshold;  ///< replaces HypothesisLimits::threshold for this group
+};
+
+/// searchDirections(points, sample, group.directions, 0, limits with the group's threshold, 1, hypotheses)
+/// for every group, in one parallel loop over all their directions: the best candidate of each group (none
+/// for a group where no hypothesis passed), in group order.
+std::vector<Candidate> searchDirectionGroups(const Points3& points, const std::vector<std::size_t>& sample,
+                                             const std::vector<DirectionGroup>& groups,
+                                             const HypothesisLimits& limits, std::size_t& hypotheses);
+
 /// 2-point hypotheses from oriented points: axis n1 x n2, centre where the projected normal lines meet.
 /// `sample_normals[k]` is the normal (any sign) of `points[sample[k]]`. A sample point is an inlier when it
 /// is within the threshold and its normal is within `max_normal_angle` of the radial direction.

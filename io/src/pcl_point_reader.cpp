@@ -1,4 +1,5 @@
-// PCD and PLY through PCL's readers, into PCL-free PointSet.
+// PCD and PLY through PCL's readers, into PCL-free PointSet. Needs libpcl_io: built into the library and
+// into the command line's module spacecurve_pcl_io.so (pcl_io.h).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,10 +12,9 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/point_reader.h"
-#include "pcd_fast_reader.h"
-#include "pcl_header_check.h"
+#include "pcl_io.h"
 
-namespace spacecurve::io {
+namespace spacecurve::io::detail {
 namespace {
 
 // Byte offset and type of one coordinate field of a PCLPointCloud2.
@@ -130,20 +130,12 @@ PointSet fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path, cons
 
 }  // namespace
 
-PointSet readPclPoints(const std::string& path, const ReadOptions& options) {
+PointSet readWithPcl(const std::string& path, const ReadOptions& options) {
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   const bool is_ply = path.size() >= 4 && (path.compare(path.size() - 4, 4, ".ply") == 0 ||
                                            path.compare(path.size() - 4, 4, ".PLY") == 0);
-  if (is_ply) {
-    detail::checkPlyHeader(path);
-  } else {
-    // The common files at memory speed; attributes (convert) go through PCL's reader.
-    if (!options.attributes)
-      if (auto fast = detail::readPcdFast(path)) return std::move(*fast);
-    detail::checkPcdHeader(path);
-  }
   int status = -1;
   try {
     if (is_ply) {
@@ -166,4 +158,4 @@ PointSet readPclPoints(const std::string& path, const ReadOptions& options) {
   return set;
 }
 
-}  // namespace spacecurve::io
+}  // namespace spacecurve::io::detail

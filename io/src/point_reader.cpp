@@ -1,4 +1,5 @@
-// Dispatch of point files to the text or PCL readers by extension.
+// Dispatch of point files to the text or PCL readers by extension. PCD files the fast reader takes and
+// every header check need no PCL; the rest goes through pclIo() (pcl_io.h).
 #include "spacecurve/io/point_reader.h"
 
 #include <algorithm>
@@ -8,6 +9,9 @@
 #include <iterator>
 #include <sstream>
 
+#include "pcd_fast_reader.h"
+#include "pcl_header_check.h"
+#include "pcl_io.h"
 #include "spacecurve/common/error.h"
 
 namespace spacecurve::io {
@@ -42,6 +46,19 @@ std::string slurp(const std::string& path) {
 }
 
 }  // namespace
+
+PointSet readPclPoints(const std::string& path, const ReadOptions& options) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".ply") {
+    detail::checkPlyHeader(path);
+  } else {
+    // The common files at memory speed; attributes (convert) go through PCL's reader.
+    if (!options.attributes)
+      if (auto fast = detail::readPcdFast(path)) return std::move(*fast);
+    detail::checkPcdHeader(path);
+  }
+  return detail::pclIo().read(path, options);
+}
 
 PointSet readPoints(const std::string& path, const ReadOptions& options) {
   checkReadable(path);

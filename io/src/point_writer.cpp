@@ -1,4 +1,5 @@
-// Point set writers: text (csv/txt/tsv/xyz), PCD (ascii/binary/binary_compressed via PCL), PLY.
+// Point set writers: text (csv/txt/tsv/xyz), PCD (ascii/binary/binary_compressed: pcl_point_writer.cpp
+// through pclIo()), PLY.
 #include "spacecurve/io/point_writer.h"
 
 #include <cmath>
@@ -9,9 +10,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include <pcl/PCLPointCloud2.h>
-#include <pcl/io/pcd_io.h>
-
+#include "float_text.h"
+#include "pcl_io.h"
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/pose_csv.h"
@@ -19,18 +19,12 @@
 namespace spacecurve::io {
 namespace {
 
+using detail::formatFloat;
+
 std::string extensionOf(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
-}
-
-// Shortest text that reads back to the same float.
-std::string formatFloat(float value) {
-  if (value == 0.0f) value = 0.0f;
-  std::array<char, 32> buffer{};
-  const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), ec == std::errc() ? end : buffer.data());
 }
 
 void writeText(const PointSet& set, std::ostream& out, char sep, bool attributes) {
@@ -52,79 +46,6 @@ void writeText(const PointSet& set, std::ostream& out, char sep, bool attributes
     if (intensity) row += sep + formatFloat(set.intensity[i]);
     if (rgb)
       for (int k = 0; k < 3; ++k) row += sep + std::to_string(set.rgb[i][static_cast<std::size_t>(k)]);
-    out << row << '\n';
-  }
-}
-
-// The set as a PCL blob: float32 x y z [normal_x normal_y normal_z] [intensity] [rgb as packed uint32].
-pcl::PCLPointCloud2 toBlob(const PointSet& set) {
-  pcl::PCLPointCloud2 blob;
-  const auto add = [&](const std::string& name, std::uint8_t type) {
-    pcl::PCLPointField f;
-    f.name = name;
-    f.offset = blob.point_step;
-    f.datatype = type;
-    f.count = 1;
-    blob.fields.push_back(f);
-    blob.point_step += 4;
-  };
-  for (const char* n : {"x", "y", "z"}) add(n, pcl::PCLPointField::FLOAT32);
-  if (!set.normals.empty())
-    for (const char* n : {"normal_x", "normal_y", "normal_z"}) add(n, pcl::PCLPointField::FLOAT32);
-  if (!set.intensity.empty()) add("intensity", pcl::PCLPointField::FLOAT32);
-  if (!set.rgb.empty()) add("rgb", pcl::PCLPointField::UINT32);
-  blob.width = static_cast<std::uint32_t>(set.points.size());
-  blob.height = 1;
-  blob.is_dense = true;
-  blob.row_step = blob.point_step * blob.width;
-  blob.data.resize(static_cast<std::size_t>(blob.row_step));
-  for (std::size_t i = 0; i < set.points.size(); ++i) {
-    std::uint8_t* at = blob.data.data() + i * blob.point_step;
-    const auto put = [&](float v) {
-      std::memcpy(at, &v, 4);
-      at += 4;
-    };
-    for (int k = 0; k < 3; ++k) put(static_cast<float>(set.points[i][k]));
-    if (!set.normals.empty())
-      for (int k = 0; k < 3; ++k) put(static_cast<float>(set.normals[i][k]));
-    if (!set.intensity.empty()) put(set.intensity[i]);
-    if (!set.rgb.empty()) {
-      const auto& c = set.rgb[i];
-      const std::uint32_t packed = (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
-      std::memcpy(at, &packed, 4);
-    }
-  }
-  return blob;
-}
-
-void writePcd(const PointSet& set, std::ostream& out, PcdFormat format) {
-  const pcl::PCLPointCloud2 blob = toBlob(set);
-  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
-  if (set.viewpoint) origin.head<3>() = set.viewpoint->cast<float>();
-  const Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
-  pcl::PCDWriter writer;
-  if (format == PcdFormat::kBinaryCompressed) {
-    if (writer.writeBinaryCompressed(out, blob, origin, orientation) != 0)
-      throw OutputError("PCL could not compress the cloud");
-    return;
-  }
-  if (format == PcdFormat::kBinary) {
-    out << writer.generateHeaderBinary(blob, origin, orientation) << "DATA binary\n";
-    out.write(reinterpret_cast<const char*>(blob.data.data()), static_cast<std::streamsize>(blob.data.size()));
-    return;
-  }
-  out << writer.generateHeaderASCII(blob, origin, orientation) << "DATA ascii\n";
-  std::string row;
-  for (std::size_t i = 0; i < set.points.size(); ++i) {  // float32 values, printed exactly
-    row.clear();
-    for (int k = 0; k < 3; ++k) row += (k ? " " : "") + formatFloat(static_cast<float>(set.points[i][k]));
-    if (!set.normals.empty())
-      for (int k = 0; k < 3; ++k) row += ' ' + formatFloat(static_cast<float>(set.normals[i][k]));
-    if (!set.intensity.empty()) row += ' ' + formatFloat(set.intensity[i]);
-    if (!set.rgb.empty()) {
-      const auto& c = set.rgb[i];
-      row += ' ' + std::to_string((std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2]);
-    }
     out << row << '\n';
   }
 }
@@ -192,7 +113,7 @@ void writePoints(const PointSet& set, const std::string& path, const WriteOption
   }
   AtomicFile file(path);
   if (ext == ".pcd") {
-    writePcd(set, file.stream(), options.pcd);
+    detail::pclIo().write_pcd(set, file.stream(), options.pcd);
   } else if (ext == ".ply") {
     writePly(set, file.stream(), options.ply);
   } else {
