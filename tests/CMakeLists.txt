@@ -65,7 +65,8 @@ spacecurve_test(test_cli
   cli/test_cli_config.cpp
   cli/test_clearance_cli.cpp
   cli/test_bad_input_matrix.cpp
-  cli/test_determinism.cpp)
+  cli/test_determinism.cpp
+  cli/test_cli_pcl_io_module.cpp)
 add_dependencies(test_cli spacecurve_cli)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json)
