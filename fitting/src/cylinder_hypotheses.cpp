@@ -46,40 +46,48 @@ struct Projected {
 };
 
 // MSAC over projected points: the sum, in point order, of min(e^2, threshold^2), e = |q - centre| - radius;
-// infinity when that sum exceeds `bound`. Points outside the ring radius +- threshold contribute exactly
-// threshold^2 (the ring is widened by a relative 1e-9, so every point near its edges takes the exact test);
-// they are counted first, without square roots, in blocks. Contributions are >= 0 and float addition is
-// monotone, so the ordered sum is at least the ordered sum of the `out` terms threshold^2 alone, which is
-// out * threshold^2 to a relative (out + 1) * 2^-53: once out * threshold^2 exceeds bound by more than
-// that, the ordered sum exceeds `bound` too. Hypotheses that pass are summed exactly in point order, so the
-// score is bit-identical to the plain loop; most hypotheses of a direction are rejected by the count.
+// infinity when that sum exceeds `bound`. Cheap rejection first, exact sum after:
+// - Points outside the ring radius +- threshold contribute exactly threshold^2 (the ring is widened by a
+//   relative 1e-9, so every point near its edges takes the exact test). A point in the ring contributes at
+//   least min(lb, threshold^2) with lb = (d^2 - radius^2)^2 / (2 radius + threshold)^2 (widened), as
+//   |d - radius| = |d^2 - radius^2| / (d + radius) and d <= radius + threshold there: no square root.
+// - These lower bounds are summed in four lanes, in blocks, vectorised. The lane sum can fall short of the
+//   ordered sum of the exact contributions only by rounding: relative (m + 1) 2^-53 for the order, and per
+//   point a few ulps of lb and of the computed e^2 (|e| <= threshold, e's own error ~ 2 (radius +
+//   threshold) 2^-53). `cut` is `bound` plus four times that: a lane sum above `cut` proves the ordered sum
+//   above `bound`, and the hypothesis is rejected with the result the plain loop would give.
+// - The rest are summed exactly in point order, so a score is bit-identical to the plain loop's.
 Scored scoreCircle(const Projected& q, const Eigen::Vector2d& centre, double radius, double threshold,
                    double bound) {
   constexpr std::size_t kBlock = 16;
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
   const double t2 = threshold * threshold;
   const std::size_t m = q.x.size();
-  const double cut = bound * (1.0 + 4.0 * static_cast<double>(m + 1) * std::numeric_limits<double>::epsilon());
+  const double md = static_cast<double>(m + 1);
+  const double cut = bound * (1.0 + 4.0 * md * kEps) + 4.0 * md * kEps * (4.0 * threshold * (radius + threshold) + 8.0 * t2);
   const double outer = (radius + threshold) * (radius + threshold) * (1.0 + 1e-9);
   const double inner = radius > threshold ? (radius - threshold) * (radius - threshold) * (1.0 - 1e-9) : -1.0;
+  const double r2 = radius * radius;
+  const double w = 1.0 / ((2.0 * radius + threshold) * (2.0 * radius + threshold) * (1.0 + 1e-8));
   const double cx = centre.x(), cy = centre.y();
   const double* const qx = q.x.data();
   const double* const qy = q.y.data();
-  std::size_t out = 0;
-  std::size_t begin = 0;
-  for (; begin + kBlock <= m; begin += kBlock) {  // a fixed trip count, no branches: vectorised
-    for (std::size_t k = begin; k < begin + kBlock; ++k) {
-      const double dx = qx[k] - cx, dy = qy[k] - cy;
-      const double d2 = dx * dx + dy * dy;
-      out += static_cast<std::size_t>((d2 > outer) | (d2 < inner));
-    }
-    if (static_cast<double>(out) * t2 > cut) return {};
-  }
-  for (std::size_t k = begin; k < m; ++k) {
+  double lane[4] = {0.0, 0.0, 0.0, 0.0};
+  const auto lower = [&](std::size_t k) {
     const double dx = qx[k] - cx, dy = qy[k] - cy;
     const double d2 = dx * dx + dy * dy;
-    out += static_cast<std::size_t>((d2 > outer) | (d2 < inner));
+    const double u = d2 - r2;
+    const double lb = std::min(u * u * w, t2);
+    return (d2 > outer) | (d2 < inner) ? t2 : lb;
+  };
+  std::size_t begin = 0;
+  for (; begin + kBlock <= m; begin += kBlock) {  // a fixed trip count, no branches: vectorised
+    for (std::size_t k = 0; k < kBlock; k += 4)
+      for (std::size_t j = 0; j < 4; ++j) lane[j] += lower(begin + k + j);
+    if ((lane[0] + lane[1]) + (lane[2] + lane[3]) > cut) return {};
   }
-  if (static_cast<double>(out) * t2 > cut) return {};
+  for (std::size_t k = begin; k < m; ++k) lane[k & 3] += lower(k);
+  if ((lane[0] + lane[1]) + (lane[2] + lane[3]) > cut) return {};
   Scored s;
   s.score = 0.0;
   for (std::size_t k = 0; k < m; ++k) {
