@@ -41,8 +41,11 @@ struct Scored {
 };
 
 // The projected sample, structure of arrays (the scoring loop below runs over x and y separately).
+// x and y are padded to whole blocks of kBlock with copies of the first point, of weight 0 (else 1).
+constexpr std::size_t kBlock = 16;
 struct Projected {
-  std::vector<double> x, y;
+  std::size_t m = 0;  ///< the sample's points; x, y and weight hold more (padding)
+  std::vector<double> x, y, weight;
 };
 
 // MSAC over projected points: the sum, in point order, of min(e^2, threshold^2), e = |q - centre| - radius;
@@ -59,10 +62,9 @@ struct Projected {
 // - The rest are summed exactly in point order, so a score is bit-identical to the plain loop's.
 Scored scoreCircle(const Projected& q, const Eigen::Vector2d& centre, double radius, double threshold,
                    double bound) {
-  constexpr std::size_t kBlock = 16;
   constexpr double kEps = std::numeric_limits<double>::epsilon();
   const double t2 = threshold * threshold;
-  const std::size_t m = q.x.size();
+  const std::size_t m = q.m;
   const double md = static_cast<double>(m + 1);
   const double cut = bound * (1.0 + 4.0 * md * kEps) + 4.0 * md * kEps * (4.0 * threshold * (radius + threshold) + 8.0 * t2);
   const double outer = (radius + threshold) * (radius + threshold) * (1.0 + 1e-9);
@@ -72,22 +74,20 @@ Scored scoreCircle(const Projected& q, const Eigen::Vector2d& centre, double rad
   const double cx = centre.x(), cy = centre.y();
   const double* const qx = q.x.data();
   const double* const qy = q.y.data();
+  const double* const weight = q.weight.data();
   double lane[4] = {0.0, 0.0, 0.0, 0.0};
   const auto lower = [&](std::size_t k) {
     const double dx = qx[k] - cx, dy = qy[k] - cy;
     const double d2 = dx * dx + dy * dy;
     const double u = d2 - r2;
     const double lb = std::min(u * u * w, t2);
-    return (d2 > outer) | (d2 < inner) ? t2 : lb;
+    return weight[k] * ((d2 > outer) | (d2 < inner) ? t2 : lb);
   };
-  std::size_t begin = 0;
-  for (; begin + kBlock <= m; begin += kBlock) {  // a fixed trip count, no branches: vectorised
+  for (std::size_t begin = 0; begin < m; begin += kBlock) {  // whole padded blocks, no branches: vectorised
     for (std::size_t k = 0; k < kBlock; k += 4)
       for (std::size_t j = 0; j < 4; ++j) lane[j] += lower(begin + k + j);
     if ((lane[0] + lane[1]) + (lane[2] + lane[3]) > cut) return {};
   }
-  for (std::size_t k = begin; k < m; ++k) lane[k & 3] += lower(k);
-  if ((lane[0] + lane[1]) + (lane[2] + lane[3]) > cut) return {};
   Scored s;
   s.score = 0.0;
   for (std::size_t k = 0; k < m; ++k) {
@@ -157,11 +157,15 @@ Candidate searchDirection(const Points3& points, const std::vector<std::size_t>&
   const Eigen::Vector3d d = direction.normalized();
   const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
   Projected q;
-  q.x.resize(m);
-  q.y.resize(m);
+  q.m = m;
+  const std::size_t padded = (m + kBlock - 1) / kBlock * kBlock;
+  q.x.assign(padded, points[sample[0]].dot(e1));
+  q.y.assign(padded, points[sample[0]].dot(e2));
+  q.weight.assign(padded, 0.0);
   for (std::size_t k = 0; k < m; ++k) {
     q.x[k] = points[sample[k]].dot(e1);
     q.y[k] = points[sample[k]].dot(e2);
+    q.weight[k] = 1.0;
   }
   const double threshold = limits.threshold;
   SplitMix64 rng(limits.seed ^ (0x9E3779B97F4A7C15ull * (index + 1)));
