@@ -39,7 +39,7 @@ std::string loaded(const CliRun& run) {
 TEST_F(PclIoModule, PlanOnTextAndPlainPcdMapsNoPclIo) {
   const CliRun text = runCli(dir_, "plan in.tsv -o a.csv", "LD_DEBUG=files");
   ASSERT_EQ(text.exit_code, 0) << text.err;
-  EXPECT_NE(loaded(text).find("libgomp"), std::string::npos) << "LD_DEBUG gave no record:\n" << text.err;
+  EXPECT_NE(loaded(text).find("libc.so"), std::string::npos) << "LD_DEBUG gave no record:\n" << text.err;
   EXPECT_EQ(loaded(text).find("pcl_io"), std::string::npos) << loaded(text);
   EXPECT_EQ(loaded(text).find("vtk"), std::string::npos) << loaded(text);
   // A binary PCD, written through the module, is read back by the fast reader: no module then.
