@@ -81,7 +81,7 @@ Scored scoreCircle(const Projected& q, const Eigen::Vector2d& centre, double rad
     const double d2 = dx * dx + dy * dy;
     const double u = d2 - r2;
     const double lb = std::min(u * u * w, t2);
-    return weight[k] * ((d2 > outer) | (d2 < inner) ? t2 : lb);
+    return weight[k] * (((d2 > outer) | (d2 < inner)) ? t2 : lb);
   };
   for (std::size_t begin = 0; begin < m; begin += kBlock) {  // whole padded blocks, no branches: vectorised
     for (std::size_t k = 0; k < kBlock; k += 4)
