@@ -18,7 +18,8 @@ file(RELATIVE_PATH SPACECURVE_PLUGIN_RELDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INST
 list(TRANSFORM SPACECURVE_PCL_IO_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE pcl_io_sources)
 add_library(spacecurve_pcl_io MODULE ${pcl_io_sources} ${PROJECT_SOURCE_DIR}/io/src/pcl_io_plugin.cpp)
 set_target_properties(spacecurve_pcl_io PROPERTIES PREFIX "" SUFFIX ".so" CXX_VISIBILITY_PRESET hidden
-                      VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+                      VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                      INSTALL_RPATH_USE_LINK_PATH ON)  # a PCL outside the system's library path is found when installed
 foreach(module ${SPACECURVE_MODULES})
   target_include_directories(spacecurve_pcl_io PRIVATE ${PROJECT_SOURCE_DIR}/${module}/include)
 endforeach()
