@@ -29,8 +29,8 @@ target_link_options(spacecurve_pcl_io PRIVATE LINKER:--as-needed)
 spacecurve_warnings(spacecurve_pcl_io)
 install(TARGETS spacecurve_pcl_io LIBRARY DESTINATION ${SPACECURVE_PCL_IO_MODULE_DIR})
 target_sources(spacecurve_cli PRIVATE ${PROJECT_SOURCE_DIR}/io/src/pcl_io_loader.cpp)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/io/src/pcl_io_loader.cpp TARGET_DIRECTORY spacecurve_cli PROPERTIES
-  COMPILE_DEFINITIONS "SPACECURVE_PCL_IO_MODULE=\"spacecurve_pcl_io.so\";SPACECURVE_PLUGIN_RELDIR=\"${SPACECURVE_PLUGIN_RELDIR}\"")
+target_compile_definitions(spacecurve_cli PRIVATE SPACECURVE_PCL_IO_MODULE="spacecurve_pcl_io.so"
+                           SPACECURVE_PLUGIN_RELDIR="${SPACECURVE_PLUGIN_RELDIR}")
 add_dependencies(spacecurve_cli spacecurve_pcl_io)
 # Pictures (`render`, `plan --png`) and --quiet: option parsing only, no VTK.
 target_sources(spacecurve_cli PRIVATE render_options.cpp render_command.cpp render_launcher.cpp plan_png.cpp)
