@@ -53,6 +53,8 @@ PointGrid::PointGrid(const Points3& points, int num_threads) {
   cells(cell_, dims_);
   const std::size_t total = dims_[0] * dims_[1] * dims_[2];
 
+  slack_ = 1e-9 * cell_ + 1e-12 * std::max(lo_.cwiseAbs().maxCoeff(), hi_.cwiseAbs().maxCoeff());
+
   // Counting sort by cell (stable: the order within a cell is the input order).
   std::vector<std::uint32_t> cell_of(n);
   parallelFor(n, num_threads, [&](std::size_t i) {
@@ -62,38 +64,64 @@ PointGrid::PointGrid(const Points3& points, int num_threads) {
   start_.assign(total + 1, 0);
   for (const std::uint32_t c : cell_of) ++start_[c + 1];
   for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
+  // The scatter in parts of about equal numbers of slots, each a range of whole cells: every part reads
+  // all of cell_of and writes only its own cells, in input order, so the result is that of one part.
+  const std::size_t parts = n < (1u << 16) ? 1 : static_cast<std::size_t>(std::min(4, resolveThreads(num_threads)));
+  std::vector<std::size_t> first_cell(parts + 1, total);
+  for (std::size_t t = 0; t < parts; ++t)
+    first_cell[t] = static_cast<std::size_t>(
+        std::lower_bound(start_.begin(), start_.end() - 1, static_cast<std::uint32_t>(t * n / parts)) - start_.begin());
+  first_cell[0] = 0;
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
   points_.resize(n);
   index_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t slot = fill[cell_of[i]]++;
-    points_[slot] = points[i];
-    index_[slot] = static_cast<std::uint32_t>(i);
-  }
-}
-
-std::size_t PointGrid::cellOf(const Eigen::Vector3d& p, int axis) const {
-  const double c = std::floor((p[axis] - lo_[axis]) / cell_);
-  if (!(c > 0.0)) return 0;
-  return std::min(static_cast<std::size_t>(c), dims_[axis] - 1);
+  struct Nothing {
+    Nothing& operator+=(const Nothing&) { return *this; }
+  };
+  blockedReduce<Nothing>(
+      parts, num_threads,
+      [&](std::size_t b, std::size_t e, Nothing&) {
+        for (std::size_t t = b; t < e; ++t) {
+          const std::uint32_t lo = static_cast<std::uint32_t>(first_cell[t]), hi = static_cast<std::uint32_t>(first_cell[t + 1]);
+          for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t c = cell_of[i];
+            if (c < lo || c >= hi) continue;
+            const std::uint32_t slot = fill[c]++;
+            points_[slot] = points[i];
+            index_[slot] = static_cast<std::uint32_t>(i);
+          }
+        }
+      },
+      1);
 }
 
 std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& query, std::size_t k) const {
-  k = std::min(k, points_.size());
+  std::vector<Hit> found;
+  nearestHits(query, k, found);
+  std::sort(found.begin(), found.end());
   std::vector<Neighbour> out;
-  if (k == 0) return out;
-  struct Found {
-    double squared;
-    std::uint32_t index, slot;
-    bool operator<(const Found& o) const { return squared < o.squared || (squared == o.squared && index < o.index); }
-  };
-  std::vector<Found> found;  // candidates; cut to the best k whenever it holds more
+  out.reserve(found.size());
+  for (const Hit& h : found) out.push_back({h.index, std::sqrt(h.squared), points_[h.slot]});
+  return out;
+}
+
+void PointGrid::nearestHits(const Eigen::Vector3d& query, std::size_t k, std::vector<Hit>& found) const {
+  k = std::min(k, points_.size());
+  found.clear();  // candidates; cut to the best k whenever it holds more
+  if (k == 0) return;
   double worst = std::numeric_limits<double>::infinity();  // the k-th squared distance once k are found
-  found.reserve(4 * k + 64);
   const long c[3] = {static_cast<long>(cellOf(query, 0)), static_cast<long>(cellOf(query, 1)),
                      static_cast<long>(cellOf(query, 2))};
   const long d[3] = {static_cast<long>(dims_[0]), static_cast<long>(dims_[1]), static_cast<long>(dims_[2])};
   const long max_ring = std::max({d[0], d[1], d[2]});
+  // Squared distance from the query to the slab of cells i along an axis; the outermost cells reach to
+  // infinity (points and queries beyond the box are clamped into them).
+  const auto gap = [&](int a, long i) {
+    const double below = lo_[a] + static_cast<double>(i) * cell_ - query[a] - slack_;
+    const double above = query[a] - (lo_[a] + static_cast<double>(i + 1) * cell_) - slack_;
+    const double g = std::max({0.0, i > 0 ? below : 0.0, i + 1 < d[a] ? above : 0.0});
+    return g * g;
+  };
   const auto visit = [&](long x, long y, long z) {
     const std::size_t cell = (static_cast<std::size_t>(x) * dims_[1] + static_cast<std::size_t>(y)) * dims_[2] +
                              static_cast<std::size_t>(z);
@@ -104,7 +132,8 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
   };
   for (long r = 0; r <= max_ring; ++r) {
     // The cells at Chebyshev distance exactly r from the query's cell (clipped to the grid), visiting only
-    // those: an axis whose range is clipped on both sides has no shell face of its own.
+    // those: an axis whose range is clipped on both sides has no shell face of its own. A row, column or
+    // cell farther than the k-th distance found so far is skipped.
     const bool y_face = c[1] - r >= 0 || c[1] + r < d[1], z_face = c[2] - r >= 0 || c[2] + r < d[2];
     for (long x = std::max(0L, c[0] - r); x <= std::min(d[0] - 1, c[0] + r); ++x) {
       const bool x_edge = std::abs(x - c[0]) == r;
@@ -112,15 +141,22 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
         x = std::max(x, c[0] + r - 1);
         continue;
       }
+      const double gx = gap(0, x);
+      if (gx > worst) continue;
       for (long y = std::max(0L, c[1] - r); y <= std::min(d[1] - 1, c[1] + r); ++y) {
         const bool edge = x_edge || std::abs(y - c[1]) == r;
         if (!edge && !z_face) {
           y = std::max(y, c[1] + r - 1);
           continue;
         }
+        const double gxy = gx + gap(1, y);
+        if (gxy > worst) continue;
         for (long z = std::max(0L, c[2] - r); z <= std::min(d[2] - 1, c[2] + r); ++z)
-          if (edge || std::abs(z - c[2]) == r) visit(x, y, z);
-          else z = std::max(z, c[2] + r - 1);  // skip the interior of the shell
+          if (edge || std::abs(z - c[2]) == r) {
+            if (gxy + gap(2, z) <= worst) visit(x, y, z);
+          } else {
+            z = std::max(z, c[2] + r - 1);  // skip the interior of the shell
+          }
       }
     }
     // Every point not yet visited lies beyond a face of the visited box that is inside the grid.
@@ -137,10 +173,6 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
     }
     if (bound == std::numeric_limits<double>::infinity()) break;
   }
-  std::sort(found.begin(), found.end());
-  out.reserve(k);
-  for (std::size_t i = 0; i < k; ++i) out.push_back({found[i].index, std::sqrt(found[i].squared), points_[found[i].slot]});
-  return out;
 }
 
 }  // namespace spacecurve

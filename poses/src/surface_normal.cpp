@@ -3,8 +3,11 @@
 #include "spacecurve/poses/surface_normal.h"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <cmath>
+#include <cstdint>
+#include <exception>
 #include <tuple>
 #include <utility>
 
@@ -155,22 +158,44 @@ int SurfaceNormal::Impl::choose(const std::vector<std::pair<int, double>>& trial
 LocalFit SurfaceNormal::Impl::fitAt(const Eigen::Vector3d& centre) const {
   // Centred on the nearest scan point, not on the query (a query over a hole would reach across it).
   const int largest = *std::max_element(config.neighbourhoods.begin(), config.neighbourhoods.end());
-  const auto around = grid.nearest(centre, static_cast<std::size_t>(largest));
+  thread_local std::vector<PointGrid::Hit> around;  // reused: no allocation per fit
+  grid.nearestHits(centre, static_cast<std::size_t>(largest), around);
+  // Only the ranks that matter are put in order (the nearest first, then the sets of the closest 64 and
+  // of each neighbourhood size), not a full sort: every prefix used below is the same set of points.
+  std::vector<std::size_t> ranks{1, 64};
+  for (const int k : config.neighbourhoods) ranks.push_back(static_cast<std::size_t>(k));
+  std::sort(ranks.begin(), ranks.end(), std::greater<>());
+  auto end = around.end();
+  for (const std::size_t r : ranks)
+    if (r < static_cast<std::size_t>(end - around.begin())) {  // [0, r): the r nearest
+      std::nth_element(around.begin(), around.begin() + static_cast<std::ptrdiff_t>(r), end);
+      end = around.begin() + static_cast<std::ptrdiff_t>(r);
+    }
   // One sheet only: drop neighbours far off the PCA plane of the closest 64 (half their radius away: the
   // other face of a thin part, gross outliers).
   const std::size_t core = std::min<std::size_t>(64, around.size());
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < core; ++k) mean += around[k].point;
+  double core_radius = 0.0;
+  for (std::size_t k = 0; k < core; ++k) {
+    mean += grid.slotPoint(around[k].slot);
+    core_radius = std::max(core_radius, around[k].squared);
+  }
   mean /= static_cast<double>(core);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t k = 0; k < core; ++k) cov += (around[k].point - mean) * (around[k].point - mean).transpose();
+  for (std::size_t k = 0; k < core; ++k) {
+    const Eigen::Vector3d d = grid.slotPoint(around[k].slot) - mean;
+    cov += d * d.transpose();
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(cov);
   const Eigen::Vector3d plane = pca.eigenvectors().col(0);
-  const double reach = 0.5 * around[core - 1].distance;
-  Points3 sheet;
-  sheet.reserve(around.size());
-  for (const auto& n : around)
-    if (std::abs((n.point - mean).dot(plane)) <= reach) sheet.push_back(n.point);
+  const double reach = 0.5 * std::sqrt(core_radius);
+  const auto on_sheet = [&](const PointGrid::Hit& h) { return std::abs((grid.slotPoint(h.slot) - mean).dot(plane)) <= reach; };
+  // A neighbour dropped shifts the ranks after it: then the sheet needs the full order.
+  if (!std::all_of(around.begin(), around.end(), on_sheet)) std::sort(around.begin(), around.end());
+  thread_local Points3 sheet;
+  sheet.clear();
+  for (const auto& h : around)
+    if (on_sheet(h)) sheet.push_back(grid.slotPoint(h.slot));
   if (config.fit == SurfaceFit::kCgalJet) return fitCgal(sheet);
   const double scale = std::sqrt(std::max(pca.eigenvalues()[2], 1e-300) / static_cast<double>(core));
   return fitQuadric(sheet, {sheet.front(), pca.eigenvectors().col(2), pca.eigenvectors().col(1), plane, scale});
@@ -234,22 +259,40 @@ SurfaceEstimate SurfaceNormal::Impl::evaluate(const LocalFit& fit, const Eigen::
 
 std::vector<SurfaceEstimate> SurfaceNormal::Impl::all(const Points3& queries) const {
   // Dense poses share nearest scan points: one fit per distinct nearest point, evaluated at each query.
-  std::vector<PointGrid::Neighbour> nearest(queries.size(), PointGrid::Neighbour{0, 0.0, Eigen::Vector3d::Zero()});
-  parallelFor(queries.size(), config.num_threads, [&](std::size_t j) { nearest[j] = grid.nearest(queries[j], 1).front(); });
-  std::vector<std::size_t> distinct(queries.size());
-  for (std::size_t j = 0; j < queries.size(); ++j) distinct[j] = nearest[j].index;
+  std::vector<PointGrid::Hit> nearest(queries.size());
+  parallelFor(queries.size(), config.num_threads, [&](std::size_t j) {
+    thread_local std::vector<PointGrid::Hit> hit;
+    grid.nearestHits(queries[j], 1, hit);
+    nearest[j] = hit.front();
+  });
+  std::vector<std::uint32_t> distinct(queries.size());  // slots, in grid order (neighbours stay close)
+  for (std::size_t j = 0; j < queries.size(); ++j) distinct[j] = nearest[j].slot;
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-  std::vector<Eigen::Vector3d> centre(distinct.size());
-  for (std::size_t j = 0; j < queries.size(); ++j)
-    centre[static_cast<std::size_t>(std::lower_bound(distinct.begin(), distinct.end(), nearest[j].index) - distinct.begin())] =
-        nearest[j].point;
+  const auto which = [&](std::size_t j) {
+    return static_cast<std::size_t>(std::lower_bound(distinct.begin(), distinct.end(), nearest[j].slot) - distinct.begin());
+  };
   std::vector<LocalFit> fits(distinct.size());
-  parallelFor(distinct.size(), config.num_threads, [&](std::size_t i) { fits[i] = fitAt(centre[i]); });
+  // Blocks of 8 fits (each tens of microseconds): parallel even for a few hundred distinct points.
+  struct Nothing {
+    Nothing& operator+=(const Nothing&) { return *this; }
+  };
+  std::vector<std::exception_ptr> failed(distinct.size());  // the first in order is rethrown, for any thread count
+  blockedReduce<Nothing>(
+      distinct.size(), config.num_threads,
+      [&](std::size_t b, std::size_t e, Nothing&) {
+        for (std::size_t i = b; i < e; ++i) try {
+            fits[i] = fitAt(grid.slotPoint(distinct[i]));
+          } catch (...) {
+            failed[i] = std::current_exception();
+          }
+      },
+      8);
+  for (const auto& f : failed)
+    if (f) std::rethrow_exception(f);
   std::vector<SurfaceEstimate> out(queries.size());
   parallelFor(queries.size(), config.num_threads, [&](std::size_t j) {
-    const auto i = std::lower_bound(distinct.begin(), distinct.end(), nearest[j].index) - distinct.begin();
-    out[j] = evaluate(fits[static_cast<std::size_t>(i)], queries[j], nearest[j].point);
+    out[j] = evaluate(fits[which(j)], queries[j], grid.slotPoint(nearest[j].slot));
   });
   return out;
 }

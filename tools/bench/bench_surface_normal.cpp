@@ -1,8 +1,10 @@
 // Benchmark: normals for curve poses from a dense surface scan. spacecurve's SurfaceNormal (grid
 // neighbourhoods, adaptive k of 48 to 384, MST orientation; the grid build included), with its default
 // closed-form quadric jet and with CGAL's jet, against PCL's NormalEstimationOMP (PCA, k = 48 and
-// k = 384, the smallest and largest neighbourhoods spacecurve tries; its k-d tree build included) on the
-// same query points and search surface. The surface is a sphere cap (R = 120, polar angle up to 50
+// k = 384, the smallest and largest neighbourhoods spacecurve tries; and "same k": for each query the
+// neighbourhood size spacecurve chose for it, one NormalEstimationOMP pass with setIndices per group of
+// equal k, the sizes taken from an untimed spacecurve run in the same child; its k-d tree build included)
+// on the same query points and search surface. The surface is a sphere cap (R = 120, polar angle up to 50
 // degrees, noise sigma 0.05) of N points; the queries are Q points of a wavy ring on it. Each run is a
 // forked child (own peak RSS, which includes the generated scan); runs interleaved; medians; angle
 // errors against the sphere's analytic normal.
@@ -20,6 +22,8 @@
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/search/kdtree.h>
 
+#include <map>
+
 #include "bench_args.h"
 #include "bench_process.h"
 #include "spacecurve/poses/surface_normal.h"
@@ -32,6 +36,7 @@ struct Outcome {
   double seconds = 0, mean_err = 0, max_err = 0;
   long peak_kb = 0;
   bool ok = false;
+  int k_count[5] = {};  // queries whose neighbourhood is 48, 96, 192, 384, other (spacecurve's choice)
 };
 
 struct Scene {
@@ -82,25 +87,50 @@ Outcome runOurs(std::size_t n, std::size_t queries, int threads, spacecurve::pos
   return o;
 }
 
+// k = 0: for each query the neighbourhood size spacecurve chose for it (an untimed SurfaceNormal run).
 Outcome runPcl(std::size_t n, std::size_t queries, int threads, int k) {
   const Scene s = scene(n, queries);
+  Outcome o;
+  std::map<int, pcl::IndicesPtr> groups;  // k -> the queries that use it
+  if (k == 0) {
+    spacecurve::poses::SurfaceNormalConfig config;
+    config.num_threads = threads;
+    const auto chosen = spacecurve::poses::SurfaceNormal(s.scan, config).estimate(s.curve);
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+      auto& g = groups[chosen[i].neighbours];
+      if (!g) g = std::make_shared<pcl::Indices>();
+      g->push_back(static_cast<pcl::index_t>(i));
+      const int kk = chosen[i].neighbours;
+      ++o.k_count[kk == 48 ? 0 : kk == 96 ? 1 : kk == 192 ? 2 : kk == 384 ? 3 : 4];
+    }
+  }
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   auto query_cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   cloud->reserve(n);
   for (const auto& p : s.scan) cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
   for (const auto& p : s.curve) query_cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
-  Outcome o;
+  spacecurve::Points3 est(queries, Eigen::Vector3d::Zero());
   const auto start = Clock::now();
   pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(static_cast<unsigned>(threads));
-  ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+  ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());  // built once, on the first compute
   ne.setInputCloud(query_cloud);
   ne.setSearchSurface(cloud);
-  ne.setKSearch(k);
-  pcl::PointCloud<pcl::Normal> out;
-  ne.compute(out);
+  if (k > 0) {
+    ne.setKSearch(k);
+    pcl::PointCloud<pcl::Normal> out;
+    ne.compute(out);
+    for (std::size_t i = 0; i < out.size(); ++i) est[i] = {out[i].normal_x, out[i].normal_y, out[i].normal_z};
+  } else {
+    for (const auto& [kk, indices] : groups) {
+      ne.setKSearch(kk);
+      ne.setIndices(indices);
+      pcl::PointCloud<pcl::Normal> out;
+      ne.compute(out);  // one normal per index, in their order
+      for (std::size_t i = 0; i < out.size(); ++i)
+        est[static_cast<std::size_t>((*indices)[i])] = {out[i].normal_x, out[i].normal_y, out[i].normal_z};
+    }
+  }
   o.seconds = since(start);
-  spacecurve::Points3 est;
-  for (const auto& q : out) est.emplace_back(q.normal_x, q.normal_y, q.normal_z);
   errors(est, s.truth, o);
   return o;
 }
@@ -113,15 +143,15 @@ int main(int argc, char** argv) {
   const spacecurve::bench::Args args = spacecurve::bench::parseArgs(
       argc, argv, {{100000, 1000000, 10000000}, 3, 2}, [&](const std::string& name, const std::string& value) {
         if (name == "--queries") queries = std::stoull(value);
-        if (name == "--only") only = value;  // quadric | jet | pcl48 | pcl384: one method (profiling)
+        if (name == "--only") only = value;  // quadric | jet | pcl48 | pcl384 | pclsame: one method (profiling)
       });
   const int threads = args.threads;
   spacecurve::bench::Growth growth;
-  std::printf("| surface points | queries | method | median s (of %d) | peak RSS MB | mean err deg | max err deg | speed-up vs PCL k=48 | vs PCL k=384 |\n",
+  std::printf("| surface points | queries | method | median s (of %d) | peak RSS MB | mean err deg | max err deg | speed-up vs PCL k=48 | vs PCL k=384 | vs PCL same k |\n",
               args.repeat);
-  std::printf("|---:|---:|---|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::size_t n : args.sizes) {
-    std::vector<Outcome> quadric, jet, pcl48, pcl384;
+    std::vector<Outcome> quadric, jet, pcl48, pcl384, pclsame;
     for (int rep = 0; rep < args.repeat; ++rep) {  // interleaved
       const auto wanted = [&](const char* m) { return only.empty() || only == m; };
       if (wanted("quadric"))
@@ -130,19 +160,24 @@ int main(int argc, char** argv) {
         jet.push_back(isolated<Outcome>([&] { return runOurs(n, queries, threads, spacecurve::poses::SurfaceFit::kCgalJet); }));
       if (wanted("pcl48")) pcl48.push_back(isolated<Outcome>([&] { return runPcl(n, queries, threads, 48); }));
       if (wanted("pcl384")) pcl384.push_back(isolated<Outcome>([&] { return runPcl(n, queries, threads, 384); }));
+      if (wanted("pclsame")) pclsame.push_back(isolated<Outcome>([&] { return runPcl(n, queries, threads, 0); }));
     }
     const auto med = [](const std::vector<Outcome>& runs) { return runs.empty() ? Outcome{} : spacecurve::bench::medianRun(runs); };
-    const Outcome a = med(quadric), b = med(jet), c = med(pcl48), d = med(pcl384);
+    const Outcome a = med(quadric), b = med(jet), c = med(pcl48), d = med(pcl384), e = med(pclsame);
     const auto row = [&](const char* method, const Outcome& o) {
       if (!o.ok) return;
       growth.add(method, static_cast<double>(n), o.seconds);
-      std::printf("| %zu | %zu | %s | %.3f | %.0f | %.3f | %.3f | %.2fx | %.2fx |\n", n, queries, method, o.seconds,
-                  o.peak_kb / 1024.0, o.mean_err, o.max_err, c.seconds / o.seconds, d.seconds / o.seconds);
+      std::printf("| %zu | %zu | %s | %.3f | %.0f | %.3f | %.3f | %.2fx | %.2fx | %.2fx |\n", n, queries, method, o.seconds,
+                  o.peak_kb / 1024.0, o.mean_err, o.max_err, c.seconds / o.seconds, d.seconds / o.seconds, e.seconds / o.seconds);
     };
     row("spacecurve SurfaceNormal (quadric jet, default)", a);
     row("spacecurve SurfaceNormal (CGAL jet)", b);
     row("PCL NormalEstimationOMP k=48", c);
     row("PCL NormalEstimationOMP k=384", d);
+    row("PCL NormalEstimationOMP same k as spacecurve", e);
+    if (e.ok)
+      std::printf("| | | (spacecurve's k per query at %zu points: 48: %d, 96: %d, 192: %d, 384: %d, other: %d) | | | | | | | |\n", n,
+                  e.k_count[0], e.k_count[1], e.k_count[2], e.k_count[3], e.k_count[4]);
     std::fflush(stdout);
   }
   growth.print();
