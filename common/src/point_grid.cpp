@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include "spacecurve/common/parallel.h"
@@ -53,46 +54,78 @@ PointGrid::PointGrid(const Points3& points, int num_threads) {
   cells(cell_, dims_);
   const std::size_t total = dims_[0] * dims_[1] * dims_[2];
 
+  inverse_cell_ = 1.0 / cell_;
   slack_ = 1e-9 * cell_ + 1e-12 * std::max(lo_.cwiseAbs().maxCoeff(), hi_.cwiseAbs().maxCoeff());
 
-  // Counting sort by cell (stable: the order within a cell is the input order).
+  // Counting sort by cell (stable: the order within a cell is the input order), in two passes for memory
+  // locality: by bucket (a run of 2^shift consecutive cells, at most 1024 buckets, so the writes go to a
+  // few thousand places), then each bucket by cell in a buffer that fits the cache.
   std::vector<std::uint32_t> cell_of(n);
   parallelFor(n, num_threads, [&](std::size_t i) {
     cell_of[i] = static_cast<std::uint32_t>((cellOf(points[i], 0) * dims_[1] + cellOf(points[i], 1)) * dims_[2] +
                                             cellOf(points[i], 2));
   });
-  start_.assign(total + 1, 0);
-  for (const std::uint32_t c : cell_of) ++start_[c + 1];
-  for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
-  // The scatter in parts of about equal numbers of slots, each a range of whole cells: every part reads
-  // all of cell_of and writes only its own cells, in input order, so the result is that of one part.
-  const std::size_t parts = n < (1u << 16) ? 1 : static_cast<std::size_t>(std::min(4, resolveThreads(num_threads)));
-  std::vector<std::size_t> first_cell(parts + 1, total);
-  for (std::size_t t = 0; t < parts; ++t)
-    first_cell[t] = static_cast<std::size_t>(
-        std::lower_bound(start_.begin(), start_.end() - 1, static_cast<std::uint32_t>(t * n / parts)) - start_.begin());
-  first_cell[0] = 0;
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  int shift = 0;
+  while (((total - 1) >> shift) + 1 > 1024) ++shift;
+  const std::size_t buckets = ((total - 1) >> shift) + 1;
+  std::vector<std::uint32_t> bucket_start(buckets + 1, 0);
+  for (const std::uint32_t c : cell_of) ++bucket_start[(c >> shift) + 1];
+  for (std::size_t b = 0; b < buckets; ++b) bucket_start[b + 1] += bucket_start[b];
   points_.resize(n);
   index_.resize(n);
+  std::vector<std::uint32_t> cell_by_slot(n);
   struct Nothing {
     Nothing& operator+=(const Nothing&) { return *this; }
   };
+  // Pass 1 in parts of about equal numbers of slots, each a range of whole buckets: every part reads all of
+  // cell_of and writes only its own buckets, in input order, so the result is that of one part.
+  const std::size_t parts = n < (1u << 16) ? 1 : static_cast<std::size_t>(std::min(4, resolveThreads(num_threads)));
+  std::vector<std::size_t> first_bucket(parts + 1, buckets);
+  for (std::size_t t = 0; t < parts; ++t)
+    first_bucket[t] = static_cast<std::size_t>(
+        std::lower_bound(bucket_start.begin(), bucket_start.end() - 1, static_cast<std::uint32_t>(t * n / parts)) -
+        bucket_start.begin());
+  first_bucket[0] = 0;
+  std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
   blockedReduce<Nothing>(
       parts, num_threads,
       [&](std::size_t b, std::size_t e, Nothing&) {
         for (std::size_t t = b; t < e; ++t) {
-          const std::uint32_t lo = static_cast<std::uint32_t>(first_cell[t]), hi = static_cast<std::uint32_t>(first_cell[t + 1]);
+          const std::uint32_t lo = static_cast<std::uint32_t>(first_bucket[t]), hi = static_cast<std::uint32_t>(first_bucket[t + 1]);
           for (std::size_t i = 0; i < n; ++i) {
-            const std::uint32_t c = cell_of[i];
-            if (c < lo || c >= hi) continue;
-            const std::uint32_t slot = fill[c]++;
+            const std::uint32_t c = cell_of[i], bucket = c >> shift;
+            if (bucket < lo || bucket >= hi) continue;
+            const std::uint32_t slot = fill[bucket]++;
             points_[slot] = points[i];
             index_[slot] = static_cast<std::uint32_t>(i);
+            cell_by_slot[slot] = c;
           }
         }
       },
       1);
+  // Pass 2: each bucket by cell, through a buffer; start_ of its cells.
+  start_.assign(total + 1, 0);
+  start_[total] = static_cast<std::uint32_t>(n);
+  blockedReduce<Nothing>(
+      buckets, num_threads,
+      [&](std::size_t b0, std::size_t b1, Nothing&) {
+        std::vector<std::pair<Eigen::Vector3d, std::uint32_t>> buffer;
+        std::vector<std::uint32_t> at;
+        for (std::size_t b = b0; b < b1; ++b) {
+          const std::size_t first = bucket_start[b], last = bucket_start[b + 1];
+          const std::size_t cell0 = b << shift, span = std::min(total, (b + 1) << shift) - cell0;
+          at.assign(span + 1, 0);
+          for (std::size_t s = first; s < last; ++s) ++at[cell_by_slot[s] - cell0 + 1];
+          for (std::size_t c = 0; c < span; ++c) {
+            at[c + 1] += at[c];
+            start_[cell0 + c] = static_cast<std::uint32_t>(first + at[c]);
+          }
+          buffer.assign(last - first, {Eigen::Vector3d::Zero(), 0});
+          for (std::size_t s = first; s < last; ++s) buffer[at[cell_by_slot[s] - cell0]++] = {points_[s], index_[s]};
+          for (std::size_t s = first; s < last; ++s) std::tie(points_[s], index_[s]) = buffer[s - first];
+        }
+      },
+      16);
 }
 
 std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& query, std::size_t k) const {
@@ -165,6 +198,7 @@ void PointGrid::nearestHits(const Eigen::Vector3d& query, std::size_t k, std::ve
       if (c[a] - r > 0) bound = std::min(bound, query[a] - (lo_[a] + static_cast<double>(c[a] - r) * cell_));
       if (c[a] + r + 1 < d[a]) bound = std::min(bound, lo_[a] + static_cast<double>(c[a] + r + 1) * cell_ - query[a]);
     }
+    bound = std::max(0.0, bound - slack_);  // points are binned with a rounding of their own
     if (found.size() >= k) {
       std::nth_element(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(k - 1), found.end());
       found.resize(k);

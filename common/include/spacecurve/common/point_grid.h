@@ -56,13 +56,13 @@ class PointGrid {
 
  private:
   std::size_t cellOf(const Eigen::Vector3d& p, int axis) const {
-    const double c = std::floor((p[axis] - lo_[axis]) / cell_);
+    const double c = std::floor((p[axis] - lo_[axis]) * inverse_cell_);  // may differ from / cell_ by an ulp: slack_
     if (!(c > 0.0)) return 0;
     return std::min(static_cast<std::size_t>(c), dims_[axis] - 1);
   }
 
   Eigen::Vector3d lo_ = Eigen::Vector3d::Zero(), hi_ = Eigen::Vector3d::Zero();
-  double cell_ = 1.0;
+  double cell_ = 1.0, inverse_cell_ = 1.0;
   double slack_ = 0.0;  // rounding allowance of a cell's box (a point may sit an ulp outside it)
   std::size_t dims_[3] = {1, 1, 1};
   std::vector<std::uint32_t> start_;  // per cell (x-major, z fastest) + 1: first slot of the cell
