@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <queue>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -14,12 +15,11 @@
 #define CGAL_EIGEN3_ENABLED 1
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Simple_cartesian.h>
-#include <CGAL/mst_orient_normals.h>
-#include <CGAL/property_map.h>
 
 #include <Eigen/Eigenvalues>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/kd_tree.h"
 #include "spacecurve/common/point_grid.h"
 #include "spacecurve/common/parallel.h"
 
@@ -82,9 +82,14 @@ struct QuadricSums {
   double zz = 0.0;
   std::size_t count = 0;
 
-  void add(const QuadricFrame& f, const Eigen::Vector3d& p) {
+  void add(const QuadricFrame& f, const Eigen::Vector3d& p) { add(local(f, p)); }
+  // A point in the frame's coordinates (x, y scaled), computed once per point and reused.
+  static Eigen::Vector3d local(const QuadricFrame& f, const Eigen::Vector3d& p) {
     const Eigen::Vector3d d = p - f.origin;
-    const double x = d.dot(f.u) / f.scale, y = d.dot(f.v) / f.scale, z = d.dot(f.n);
+    return {d.dot(f.u) / f.scale, d.dot(f.v) / f.scale, d.dot(f.n)};
+  }
+  void add(const Eigen::Vector3d& l) {
+    const double x = l.x(), y = l.y(), z = l.z();
     const double x2 = x * x, xy = x * y, y2 = y * y;
     const double mono[15] = {1.0, x, y, x2, xy, y2, x2 * x, x2 * y, x * y2, y2 * y, x2 * x2, x2 * xy, x2 * y2, xy * y2, y2 * y2};
     for (int i = 0; i < 15; ++i) m[i] += mono[i];
@@ -120,6 +125,69 @@ struct LocalFit {
   double residual = 0.0;
   int k = 0;
 };
+
+// Hoppe et al.'s normal orientation, as CGAL's mst_orient_normals (without its boost graphs and k-d tree):
+// the graph of each point's k nearest (itself included), edge weight 1 - |n_i . n_j|; from the highest
+// point (largest z, the first of equals), whose normal is turned up, Prim's minimum spanning tree, each
+// normal flipped to agree with its parent's as it joins. Returns the number of points left unoriented
+// (not connected to the highest, or joined by perpendicular normals).
+std::size_t orientAlongSpanningTree(const Points3& positions, int k, int num_threads, std::vector<SurfaceEstimate>& out) {
+  const std::size_t n = positions.size(), kk = static_cast<std::size_t>(k);
+  const KdTree3 tree(positions);  // a k-d tree: a curve fills a uniform grid's cells badly
+  std::vector<std::uint32_t> near(n * kk, std::numeric_limits<std::uint32_t>::max());  // k nearest of each point
+  parallelFor(n, num_threads, [&](std::size_t j) {
+    const auto found = tree.nearest(positions[j], kk);
+    for (std::size_t i = 0; i < found.size(); ++i) near[j * kk + i] = static_cast<std::uint32_t>(found[i].index);
+  });
+  // Undirected adjacency (CSR): j - i for every i among j's nearest, both ways.
+  std::vector<std::uint32_t> first(n + 1, 0);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < kk; ++i)
+      if (const std::uint32_t m = near[j * kk + i]; m < n && m != j) ++first[j + 1], ++first[m + 1];
+  for (std::size_t j = 0; j < n; ++j) first[j + 1] += first[j];
+  std::vector<std::uint32_t> fill(first.begin(), first.end() - 1), adjacent(first[n]);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < kk; ++i)
+      if (const std::uint32_t m = near[j * kk + i]; m < n && m != j) {
+        adjacent[fill[j]++] = m;
+        adjacent[fill[m]++] = static_cast<std::uint32_t>(j);
+      }
+  std::size_t root = 0;
+  for (std::size_t j = 1; j < n; ++j)
+    if (positions[j].z() > positions[root].z()) root = j;
+  if (out[root].normal.z() < 0.0) out[root].normal = -out[root].normal;
+  struct Edge {
+    double weight;
+    std::uint32_t to, from;
+    bool operator>(const Edge& o) const { return weight > o.weight || (weight == o.weight && to > o.to); }
+  };
+  std::priority_queue<Edge, std::vector<Edge>, std::greater<>> frontier;
+  std::vector<char> joined(n, 0), oriented(n, 0);
+  std::vector<double> lightest(n, std::numeric_limits<double>::infinity());  // pushed only when lighter
+  const auto join = [&](std::size_t j) {
+    joined[j] = 1;
+    for (std::uint32_t e = first[j]; e < first[j + 1]; ++e) {
+      const std::uint32_t m = adjacent[e];
+      const double weight = std::max(0.0, 1.0 - std::abs(out[j].normal.dot(out[m].normal)));
+      if (joined[m] || !(weight < lightest[m])) continue;
+      lightest[m] = weight;
+      frontier.push({weight, m, static_cast<std::uint32_t>(j)});
+    }
+  };
+  oriented[root] = 1;
+  join(root);
+  const double robust = std::cos(M_PI / 2);  // CGAL's default largest angle to propagate across
+  while (!frontier.empty()) {
+    const Edge e = frontier.top();
+    frontier.pop();
+    if (joined[e.to]) continue;
+    const double dot = out[e.from].normal.dot(out[e.to].normal);
+    if (dot < 0.0) out[e.to].normal = -out[e.to].normal;
+    oriented[e.to] = oriented[e.from] && std::abs(dot) >= robust;
+    join(e.to);
+  }
+  return static_cast<std::size_t>(std::count(oriented.begin(), oriented.end(), 0));
+}
 
 }  // namespace
 
@@ -212,9 +280,12 @@ LocalFit SurfaceNormal::Impl::fitQuadric(const Points3& sheet, const QuadricFram
   std::sort(sizes.begin(), sizes.end());
   std::vector<std::pair<int, double>> trials;
   std::vector<Vector6> coefficients;
+  thread_local Points3 local;  // the sheet in the frame's coordinates
+  local.resize(sizes.empty() ? 0 : static_cast<std::size_t>(sizes.back()));
+  for (std::size_t i = 0; i < local.size(); ++i) local[i] = QuadricSums::local(frame, sheet[i]);
   QuadricSums sums;
   for (const int use : sizes) {
-    while (sums.count < static_cast<std::size_t>(use)) sums.add(frame, sheet[sums.count]);
+    while (sums.count < static_cast<std::size_t>(use)) sums.add(local[sums.count]);
     const auto [c, noise] = sums.solve();
     trials.push_back({use, noise});
     coefficients.push_back(c);
@@ -228,12 +299,9 @@ LocalFit SurfaceNormal::Impl::fitQuadric(const Points3& sheet, const QuadricFram
   fit.residual = trials[chosen].second;
   // One robust pass without the neighbours beyond 3 noise sigmas (the nearest point always kept).
   QuadricSums inliers;
-  const auto residual = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d d = p - frame.origin;
-    return d.dot(frame.n) - quadricHeight(fit.c, d.dot(frame.u) / frame.scale, d.dot(frame.v) / frame.scale);
-  };
+  const auto residual = [&](const Eigen::Vector3d& l) { return l.z() - quadricHeight(fit.c, l.x(), l.y()); };
   for (std::size_t i = 0; i < static_cast<std::size_t>(fit.k); ++i)
-    if (i == 0 || std::abs(residual(sheet[i])) <= 3.0 * fit.residual) inliers.add(frame, sheet[i]);
+    if (i == 0 || std::abs(residual(local[i])) <= 3.0 * fit.residual) inliers.add(local[i]);
   if (inliers.count >= needed() && inliers.count < static_cast<std::size_t>(fit.k)) std::tie(fit.c, fit.residual) = inliers.solve();
   return fit;
 }
@@ -370,25 +438,14 @@ std::vector<SurfaceEstimate> SurfaceNormal::estimate(const Points3& positions) c
                     " (is it the scan of this workpiece? --max-surface-distance)");
   }
   if (impl_->config.viewpoint || out.size() < 2) return out;
-  // No viewpoint: CGAL's minimum-spanning-tree orientation over the curve's surface points (it reorders
-  // the range, so each entry carries its index).
-  using Tagged = std::tuple<Point, Vector, std::size_t>;
-  std::vector<Tagged> tagged;
-  tagged.reserve(out.size());
-  for (std::size_t j = 0; j < out.size(); ++j) {  // on the query positions: distinct along the curve,
-    const auto& e = out[j];                          // unlike nearest scan points, which dense poses share
-    tagged.emplace_back(Point(positions[j].x(), positions[j].y(), positions[j].z()),
-                        Vector(e.normal.x(), e.normal.y(), e.normal.z()), j);
-  }
+  // No viewpoint: a minimum-spanning-tree orientation over the curve's points (on the query positions:
+  // distinct along the curve, unlike nearest scan points, which dense poses share).
   const int k = std::min<int>(impl_->config.orientation_neighbours, static_cast<int>(out.size()) - 1);
-  const auto unoriented = CGAL::mst_orient_normals(tagged, static_cast<unsigned int>(std::max(k, 2)),
-                                                   CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Tagged>())
-                                                       .normal_map(CGAL::Nth_of_tuple_property_map<1, Tagged>()));
-  if (unoriented != tagged.end())
-    throw DataError("surface normal: the curve's points fall apart into pieces that CGAL's MST orientation cannot "
-                    "connect (" + std::to_string(tagged.end() - unoriented) + " of " + std::to_string(tagged.size()) +
+  const std::size_t unoriented = orientAlongSpanningTree(positions, std::max(k, 2), impl_->config.num_threads, out);
+  if (unoriented > 0)
+    throw DataError("surface normal: the curve's points fall apart into pieces that the MST orientation cannot "
+                    "connect (" + std::to_string(unoriented) + " of " + std::to_string(out.size()) +
                     " left unoriented); give --viewpoint");
-  for (const auto& [point, normal, j] : tagged) out[j].normal = toEigen(normal).normalized();
   return out;
 }
 

@@ -108,7 +108,7 @@ class AnalyticSurface : public ::testing::TestWithParam<std::tuple<int, SurfaceF
 TEST_P(AnalyticSurface, NormalsWithinGoalsAndNoSignFlip) {
   const int which = std::get<0>(GetParam());
   const Surface s = analytic(which);
-  // Without a viewpoint: consistent along the curve by CGAL's MST orientation.
+  // Without a viewpoint: consistent along the curve by the MST orientation.
   SurfaceNormalConfig fit_only;
   fit_only.fit = std::get<1>(GetParam());
   const SurfaceNormal free(s.scan, fit_only);
@@ -198,6 +198,18 @@ TEST(SurfaceNormal, ThinPlateScannedFromBothSidesWithHolesAndOutliers) {
     }
     EXPECT_LT(mean, 0.3);
   }
+}
+
+TEST(SurfaceNormal, CurvePiecesTheOrientationCannotConnectAreAnErrorWithoutAViewpoint) {
+  // Two runs of 100 poses at opposite sides of the sphere cap: no k-nearest-neighbour edge joins them.
+  const Surface s = sphereCap();
+  Points3 apart(s.curve.begin(), s.curve.begin() + 100);
+  apart.insert(apart.end(), s.curve.begin() + 150, s.curve.begin() + 250);
+  EXPECT_THROW(SurfaceNormal(s.scan).normalsAt(apart), DataError);
+  SurfaceNormalConfig seen;
+  seen.viewpoint = Eigen::Vector3d(0, 0, 500);
+  const Points3 n = SurfaceNormal(s.scan, seen).normalsAt(apart);
+  for (std::size_t i = 0; i < n.size(); ++i) EXPECT_LT(angleDeg(n[i], s.true_normals[i < 100 ? i : i + 50]), 1.0) << i;
 }
 
 TEST(SurfaceNormal, ProjectsOntoTheFittedSurfaceAndRejectsTinyScans) {

@@ -33,9 +33,9 @@ struct SurfaceNormalConfig {
   std::vector<int> neighbourhoods{48, 96, 192, 384};
   double residual_factor = 1.2;
   int jet_degree = 2;
-  /// Out of the material: normals point towards this point when set (a scanner's viewpoint); otherwise
-  /// CGAL's mst_orient_normals makes them consistent over the curve's surface points, and the normal at
-  /// the highest point (largest z) points up.
+  /// Out of the material: normals point towards this point when set (a scanner's viewpoint); otherwise a
+  /// minimum spanning tree over the curve's points (Hoppe et al. 1992, as CGAL's mst_orient_normals) makes
+  /// them consistent, and the normal at the highest point (largest z) points up.
   std::optional<Eigen::Vector3d> viewpoint;
   int orientation_neighbours = 12;  ///< k of the orientation graph
   /// A query farther than this from the scan is an error (the scan does not cover the curve); 0: 2 % of
