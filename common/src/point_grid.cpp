@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include "spacecurve/common/parallel.h"
@@ -53,47 +54,107 @@ PointGrid::PointGrid(const Points3& points, int num_threads) {
   cells(cell_, dims_);
   const std::size_t total = dims_[0] * dims_[1] * dims_[2];
 
-  // Counting sort by cell (stable: the order within a cell is the input order).
+  inverse_cell_ = 1.0 / cell_;
+  slack_ = 1e-9 * cell_ + 1e-12 * std::max(lo_.cwiseAbs().maxCoeff(), hi_.cwiseAbs().maxCoeff());
+
+  // Counting sort by cell (stable: the order within a cell is the input order), in two passes for memory
+  // locality: by bucket (a run of 2^shift consecutive cells, at most 1024 buckets, so the writes go to a
+  // few thousand places), then each bucket by cell in a buffer that fits the cache.
   std::vector<std::uint32_t> cell_of(n);
   parallelFor(n, num_threads, [&](std::size_t i) {
     cell_of[i] = static_cast<std::uint32_t>((cellOf(points[i], 0) * dims_[1] + cellOf(points[i], 1)) * dims_[2] +
                                             cellOf(points[i], 2));
   });
-  start_.assign(total + 1, 0);
-  for (const std::uint32_t c : cell_of) ++start_[c + 1];
-  for (std::size_t c = 0; c < total; ++c) start_[c + 1] += start_[c];
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  int shift = 0;
+  while (((total - 1) >> shift) + 1 > 1024) ++shift;
+  const std::size_t buckets = ((total - 1) >> shift) + 1;
+  std::vector<std::uint32_t> bucket_start(buckets + 1, 0);
+  for (const std::uint32_t c : cell_of) ++bucket_start[(c >> shift) + 1];
+  for (std::size_t b = 0; b < buckets; ++b) bucket_start[b + 1] += bucket_start[b];
   points_.resize(n);
   index_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t slot = fill[cell_of[i]]++;
-    points_[slot] = points[i];
-    index_[slot] = static_cast<std::uint32_t>(i);
-  }
-}
-
-std::size_t PointGrid::cellOf(const Eigen::Vector3d& p, int axis) const {
-  const double c = std::floor((p[axis] - lo_[axis]) / cell_);
-  if (!(c > 0.0)) return 0;
-  return std::min(static_cast<std::size_t>(c), dims_[axis] - 1);
+  std::vector<std::uint32_t> cell_by_slot(n);
+  struct Nothing {
+    Nothing& operator+=(const Nothing&) { return *this; }
+  };
+  // Pass 1 in parts of about equal numbers of slots, each a range of whole buckets: every part reads all of
+  // cell_of and writes only its own buckets, in input order, so the result is that of one part.
+  const std::size_t parts = n < (1u << 16) ? 1 : static_cast<std::size_t>(std::min(4, resolveThreads(num_threads)));
+  std::vector<std::size_t> first_bucket(parts + 1, buckets);
+  for (std::size_t t = 0; t < parts; ++t)
+    first_bucket[t] = static_cast<std::size_t>(
+        std::lower_bound(bucket_start.begin(), bucket_start.end() - 1, static_cast<std::uint32_t>(t * n / parts)) -
+        bucket_start.begin());
+  first_bucket[0] = 0;
+  std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
+  blockedReduce<Nothing>(
+      parts, num_threads,
+      [&](std::size_t b, std::size_t e, Nothing&) {
+        for (std::size_t t = b; t < e; ++t) {
+          const std::uint32_t lo = static_cast<std::uint32_t>(first_bucket[t]), hi = static_cast<std::uint32_t>(first_bucket[t + 1]);
+          for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t c = cell_of[i], bucket = c >> shift;
+            if (bucket < lo || bucket >= hi) continue;
+            const std::uint32_t slot = fill[bucket]++;
+            points_[slot] = points[i];
+            index_[slot] = static_cast<std::uint32_t>(i);
+            cell_by_slot[slot] = c;
+          }
+        }
+      },
+      1);
+  // Pass 2: each bucket by cell, through a buffer; start_ of its cells.
+  start_.assign(total + 1, 0);
+  start_[total] = static_cast<std::uint32_t>(n);
+  blockedReduce<Nothing>(
+      buckets, num_threads,
+      [&](std::size_t b0, std::size_t b1, Nothing&) {
+        std::vector<std::pair<Eigen::Vector3d, std::uint32_t>> buffer;
+        std::vector<std::uint32_t> at;
+        for (std::size_t b = b0; b < b1; ++b) {
+          const std::size_t first = bucket_start[b], last = bucket_start[b + 1];
+          const std::size_t cell0 = b << shift, span = std::min(total, (b + 1) << shift) - cell0;
+          at.assign(span + 1, 0);
+          for (std::size_t s = first; s < last; ++s) ++at[cell_by_slot[s] - cell0 + 1];
+          for (std::size_t c = 0; c < span; ++c) {
+            at[c + 1] += at[c];
+            start_[cell0 + c] = static_cast<std::uint32_t>(first + at[c]);
+          }
+          buffer.assign(last - first, {Eigen::Vector3d::Zero(), 0});
+          for (std::size_t s = first; s < last; ++s) buffer[at[cell_by_slot[s] - cell0]++] = {points_[s], index_[s]};
+          for (std::size_t s = first; s < last; ++s) std::tie(points_[s], index_[s]) = buffer[s - first];
+        }
+      },
+      16);
 }
 
 std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& query, std::size_t k) const {
-  k = std::min(k, points_.size());
+  std::vector<Hit> found;
+  nearestHits(query, k, found);
+  std::sort(found.begin(), found.end());
   std::vector<Neighbour> out;
-  if (k == 0) return out;
-  struct Found {
-    double squared;
-    std::uint32_t index, slot;
-    bool operator<(const Found& o) const { return squared < o.squared || (squared == o.squared && index < o.index); }
-  };
-  std::vector<Found> found;  // candidates; cut to the best k whenever it holds more
+  out.reserve(found.size());
+  for (const Hit& h : found) out.push_back({h.index, std::sqrt(h.squared), points_[h.slot]});
+  return out;
+}
+
+void PointGrid::nearestHits(const Eigen::Vector3d& query, std::size_t k, std::vector<Hit>& found) const {
+  k = std::min(k, points_.size());
+  found.clear();  // candidates; cut to the best k whenever it holds more
+  if (k == 0) return;
   double worst = std::numeric_limits<double>::infinity();  // the k-th squared distance once k are found
-  found.reserve(4 * k + 64);
   const long c[3] = {static_cast<long>(cellOf(query, 0)), static_cast<long>(cellOf(query, 1)),
                      static_cast<long>(cellOf(query, 2))};
   const long d[3] = {static_cast<long>(dims_[0]), static_cast<long>(dims_[1]), static_cast<long>(dims_[2])};
   const long max_ring = std::max({d[0], d[1], d[2]});
+  // Squared distance from the query to the slab of cells i along an axis; the outermost cells reach to
+  // infinity (points and queries beyond the box are clamped into them).
+  const auto gap = [&](int a, long i) {
+    const double below = lo_[a] + static_cast<double>(i) * cell_ - query[a] - slack_;
+    const double above = query[a] - (lo_[a] + static_cast<double>(i + 1) * cell_) - slack_;
+    const double g = std::max({0.0, i > 0 ? below : 0.0, i + 1 < d[a] ? above : 0.0});
+    return g * g;
+  };
   const auto visit = [&](long x, long y, long z) {
     const std::size_t cell = (static_cast<std::size_t>(x) * dims_[1] + static_cast<std::size_t>(y)) * dims_[2] +
                              static_cast<std::size_t>(z);
@@ -104,7 +165,8 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
   };
   for (long r = 0; r <= max_ring; ++r) {
     // The cells at Chebyshev distance exactly r from the query's cell (clipped to the grid), visiting only
-    // those: an axis whose range is clipped on both sides has no shell face of its own.
+    // those: an axis whose range is clipped on both sides has no shell face of its own. A row, column or
+    // cell farther than the k-th distance found so far is skipped.
     const bool y_face = c[1] - r >= 0 || c[1] + r < d[1], z_face = c[2] - r >= 0 || c[2] + r < d[2];
     for (long x = std::max(0L, c[0] - r); x <= std::min(d[0] - 1, c[0] + r); ++x) {
       const bool x_edge = std::abs(x - c[0]) == r;
@@ -112,15 +174,22 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
         x = std::max(x, c[0] + r - 1);
         continue;
       }
+      const double gx = gap(0, x);
+      if (gx > worst) continue;
       for (long y = std::max(0L, c[1] - r); y <= std::min(d[1] - 1, c[1] + r); ++y) {
         const bool edge = x_edge || std::abs(y - c[1]) == r;
         if (!edge && !z_face) {
           y = std::max(y, c[1] + r - 1);
           continue;
         }
+        const double gxy = gx + gap(1, y);
+        if (gxy > worst) continue;
         for (long z = std::max(0L, c[2] - r); z <= std::min(d[2] - 1, c[2] + r); ++z)
-          if (edge || std::abs(z - c[2]) == r) visit(x, y, z);
-          else z = std::max(z, c[2] + r - 1);  // skip the interior of the shell
+          if (edge || std::abs(z - c[2]) == r) {
+            if (gxy + gap(2, z) <= worst) visit(x, y, z);
+          } else {
+            z = std::max(z, c[2] + r - 1);  // skip the interior of the shell
+          }
       }
     }
     // Every point not yet visited lies beyond a face of the visited box that is inside the grid.
@@ -129,6 +198,7 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
       if (c[a] - r > 0) bound = std::min(bound, query[a] - (lo_[a] + static_cast<double>(c[a] - r) * cell_));
       if (c[a] + r + 1 < d[a]) bound = std::min(bound, lo_[a] + static_cast<double>(c[a] + r + 1) * cell_ - query[a]);
     }
+    bound = std::max(0.0, bound - slack_);  // points are binned with a rounding of their own
     if (found.size() >= k) {
       std::nth_element(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(k - 1), found.end());
       found.resize(k);
@@ -137,10 +207,6 @@ std::vector<PointGrid::Neighbour> PointGrid::nearest(const Eigen::Vector3d& quer
     }
     if (bound == std::numeric_limits<double>::infinity()) break;
   }
-  std::sort(found.begin(), found.end());
-  out.reserve(k);
-  for (std::size_t i = 0; i < k; ++i) out.push_back({found[i].index, std::sqrt(found[i].squared), points_[found[i].slot]});
-  return out;
 }
 
 }  // namespace spacecurve
