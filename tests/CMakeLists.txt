@@ -17,6 +17,7 @@ endfunction()
 
 spacecurve_test(test_io
   io/test_text_point_reader.cpp
+  io/test_text_chunks.cpp
   io/test_pcl_point_reader.cpp
   io/test_pcd_fast_reader.cpp
   io/test_atomic_file.cpp

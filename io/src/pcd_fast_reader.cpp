@@ -3,11 +3,8 @@
 #include "pcd_fast_reader.h"
 
 #include <cctype>
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <cmath>
@@ -18,37 +15,12 @@
 #include <string_view>
 #include <vector>
 
+#include "mapped_file.h"
 #include "spacecurve/common/parallel.h"
+#include "spacecurve/common/parallel_tasks.h"
 
 namespace spacecurve::io::detail {
 namespace {
-
-class MappedFile {
- public:
-  explicit MappedFile(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return;
-    struct stat st {};
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-      void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-      if (p != MAP_FAILED) {
-        data_ = static_cast<const char*>(p);
-        size_ = static_cast<std::size_t>(st.st_size);
-      }
-    }
-    ::close(fd);
-  }
-  ~MappedFile() {
-    if (data_) ::munmap(const_cast<char*>(data_), size_);
-  }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-  std::string_view text() const { return {data_ ? data_ : "", size_}; }
-
- private:
-  const char* data_ = nullptr;
-  std::size_t size_ = 0;
-};
 
 bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
@@ -94,6 +66,36 @@ struct Axis {
   std::size_t token = 0;   // token index in an ascii row
   bool is_float = true;
 };
+
+// x, y, z of every binary row into `out` (which has one slot per row, not yet touched: each block's
+// thread first-touches its part), blocks of rows in parallel; returns the rows with a non-finite value.
+std::size_t convertBinary(const char* body, std::size_t step, const Axis (&axes)[3], Points3& out) {
+  constexpr std::size_t kBlock = 1 << 16;
+  const std::size_t n = out.size(), blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::size_t> non_finite(blocks, 0);
+  parallelTasks(blocks, 0, [&](std::size_t b) {
+    const std::size_t end = std::min(n, (b + 1) * kBlock);
+    std::size_t bad = 0;
+    for (std::size_t i = b * kBlock; i < end; ++i) {
+      const char* row = body + i * step;
+      Eigen::Vector3d& p = out[i];
+      for (int a = 0; a < 3; ++a) {
+        if (axes[a].is_float) {
+          float f;
+          std::memcpy(&f, row + axes[a].offset, sizeof f);
+          p[a] = f;
+        } else {
+          std::memcpy(&p[a], row + axes[a].offset, sizeof(double));
+        }
+      }
+      bad += !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]);
+    }
+    non_finite[b] = bad;
+  });
+  std::size_t total = 0;
+  for (const std::size_t b : non_finite) total += b;
+  return total;
+}
 
 }  // namespace
 
@@ -169,21 +171,10 @@ std::optional<PointSet> readPcdFast(const std::string& path) {
 
   const std::size_t n = static_cast<std::size_t>(points);
   Points3 raw(n);
+  std::size_t non_finite = 0;
   if (data[0] == "binary") {
     if (text.size() - pos < points * step) return std::nullopt;
-    const char* body = text.data() + pos;
-    parallelFor(n, 0, [&](std::size_t i) {
-      const char* row = body + i * step;
-      for (int a = 0; a < 3; ++a) {
-        if (axes[a].is_float) {
-          float f;
-          std::memcpy(&f, row + axes[a].offset, sizeof f);
-          raw[i][a] = f;
-        } else {
-          std::memcpy(&raw[i][a], row + axes[a].offset, sizeof(double));
-        }
-      }
-    });
+    non_finite = convertBinary(text.data() + pos, static_cast<std::size_t>(step), axes, raw);
   } else if (data[0] == "ascii") {
     std::vector<std::string_view> rows;
     rows.reserve(n);
@@ -219,6 +210,7 @@ std::optional<PointSet> readPcdFast(const std::string& path) {
       if (k != tokens_per_row || done != 3) bad = true;
     });
     if (bad) return std::nullopt;
+    non_finite = static_cast<std::size_t>(std::count_if(raw.begin(), raw.end(), [](const Eigen::Vector3d& p) { return !p.allFinite(); }));
   } else {
     return std::nullopt;  // binary_compressed: PCL
   }
@@ -226,17 +218,15 @@ std::optional<PointSet> readPcdFast(const std::string& path) {
   set.source = path;
   set.viewpoint = viewpoint;
   set.single_precision = axes[0].is_float && axes[1].is_float && axes[2].is_float;
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!raw[i].allFinite()) continue;
-    if (kept != i) raw[kept] = raw[i];
-    ++kept;
+  if (non_finite == n) return std::nullopt;  // the PCL path reports "no finite points"
+  if (non_finite > 0) {  // holes of an organized cloud: closed up in order
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (raw[i].allFinite()) raw[kept++] = raw[i];
+    raw.resize(kept);
   }
-  if (kept == 0) return std::nullopt;  // the PCL path reports "no finite points"
-  set.nan_dropped = n - kept;
-  raw.resize(kept);
-  set.points = std::move(raw);
-  set.group.assign(set.points.size(), 0);
+  set.nan_dropped = non_finite;
+  set.points = std::move(raw);  // one group: PointSet::group stays empty
   return set;
 }
 

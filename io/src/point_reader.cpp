@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "spacecurve/common/error.h"
+#include "mapped_file.h"
 
 namespace spacecurve::io {
 namespace {
@@ -47,8 +48,8 @@ PointSet readPoints(const std::string& path, const ReadOptions& options) {
   checkReadable(path);
   const std::string ext = extensionOf(path);
   if (ext == ".csv" || ext == ".txt" || ext == ".tsv" || ext == ".xyz") {
-    PointSet set = parseTextPoints(slurp(path), path, options);
-    return set;
+    const detail::MappedFile file(path);  // parsed in place; read() only where it cannot be mapped
+    return file.mapped() ? parseTextPoints(file.text(), path, options) : parseTextPoints(slurp(path), path, options);
   }
   if (ext == ".pcd" || ext == ".ply") {
     if (!options.columns.empty())

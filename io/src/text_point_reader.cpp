@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "spacecurve/common/error.h"
-#include "spacecurve/common/parallel.h"
 #include "spacecurve/io/point_reader.h"
+#include "text_chunks.h"
 
 namespace spacecurve::io {
 namespace {
@@ -84,28 +84,6 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-// One line of the file, with its 1-based number.
-struct Line {
-  std::string_view text;
-  std::size_t number;
-};
-
-std::vector<Line> contentLines(std::string_view text) {
-  std::vector<Line> lines;
-  std::size_t number = 0, pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    ++number;
-    pos = end + 1;
-    const std::string_view content = trim(line);
-    if (content.empty() || content.front() == '#') continue;
-    lines.push_back({line, number});
-  }
-  return lines;
-}
 
 Delimiter detectDelimiter(std::string_view line) {
   // Semicolons first: a file that uses them may write decimal commas (1,5;2,0;3,25), which is then a clear
@@ -167,18 +145,6 @@ Selection selectFromHeader(const std::vector<std::string>& header, const std::st
   for (std::size_t g = 0; g < groups; ++g)
     for (std::size_t axis = 0; axis < 3; ++axis) selection[g][axis] = positions[axis][g];
   return selection;
-}
-
-void checkText(std::string_view text, const std::string& name) {
-  if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
-    throw InputError(name, 0, 0, "file is empty; expected rows of x,y,z numbers");
-  std::size_t line = 1;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c == '\n') ++line;
-    if (c == 0 || (c < 0x20 && c != '\n' && c != '\r' && c != '\t'))
-      throw InputError(name, line, 0, "binary data in a text file; expected rows of x,y,z numbers");
-  }
 }
 
 // Columns of the optional attributes (normals, intensity, colour) named by the header; -1 where absent.
@@ -279,110 +245,205 @@ bool fastRow(std::string_view line, Delimiter delimiter, std::size_t field_count
   return field == field_count;
 }
 
-}  // namespace
 
-PointSet parseTextPoints(std::string_view text, const std::string& name, const ReadOptions& options) {
-  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
-  checkText(text, name);
-  const std::vector<Line> lines = contentLines(text);
-  if (lines.empty()) throw InputError(name, 0, 0, "file holds only comments; expected rows of x,y,z numbers");
+bool isContent(std::string_view line) {
+  const std::string_view content = trim(line);
+  return !content.empty() && content.front() != '#';
+}
 
-  const Delimiter delimiter = detectDelimiter(lines.front().text);
-  const std::vector<Field> first = split(lines.front().text, delimiter);
+void checkNoBinary(std::string_view text, const std::string& name) {
+  if (const std::size_t line = detail::firstBinaryLine(text))
+    throw InputError(name, line, 0, "binary data in a text file; expected rows of x,y,z numbers");
+}
+
+// The first line that is neither blank nor a comment: the header or the first data row.
+struct FirstLine {
+  std::string_view text;
+  std::size_t number = 0;  // 0: the file has no such line
+  std::size_t begin = 0;   // byte offset of the line
+  std::size_t next = 0;    // byte offset of the line after it
+};
+
+FirstLine firstContentLine(std::string_view text) {
+  FirstLine first;
+  detail::forEachLine(text, 0, text.size(), 1, [&](std::string_view line, std::size_t number) {
+    if (!isContent(line)) return true;
+    first.text = line;
+    first.number = number;
+    first.begin = static_cast<std::size_t>(line.data() - text.data());
+    first.next = first.begin + line.size();
+    if (first.next < text.size() && text[first.next] == '\r') ++first.next;
+    if (first.next < text.size() && text[first.next] == '\n') ++first.next;
+    return false;
+  });
+  return first;
+}
+
+// What the first content line says about every row: delimiter, header, fields and where x, y, z are.
+struct Layout {
+  Delimiter delimiter = Delimiter::kWhitespace;
+  bool has_header = false;
+  std::vector<std::string> header;  // lower case
+  std::size_t field_count = 0;
+  Selection selection;
+  std::vector<int> target;  // field -> 3 * group + axis, or -1
+  bool fast = true;         // no field used twice (--columns 0,0,1): rows may take fastRow
+};
+
+Layout layoutOf(const FirstLine& line, const std::string& name, const ReadOptions& options) {
+  Layout layout;
+  layout.delimiter = detectDelimiter(line.text);
+  const std::vector<Field> first = split(line.text, layout.delimiter);
   double unused = 0;
-  const bool has_header =
+  layout.has_header =
       std::any_of(first.begin(), first.end(), [&](const Field& f) { return !parseNumber(f.text, unused); }) &&
       std::none_of(first.begin(), first.end(), [&](const Field& f) { return parseNumber(f.text, unused); });
   for (const Field& f : first) {  // "1,5;2,0" is European decimal commas, not a header
     std::string dotted(f.text);
     std::replace(dotted.begin(), dotted.end(), ',', '.');
-    if (has_header && delimiter != Delimiter::kComma && dotted != f.text && parseNumber(dotted, unused))
-      throw InputError(name, lines.front().number, f.column,
+    if (layout.has_header && layout.delimiter != Delimiter::kComma && dotted != f.text && parseNumber(dotted, unused))
+      throw InputError(name, line.number, f.column,
                        "'" + std::string(f.text) + "' has a decimal comma; expected a decimal point (" + dotted + ")");
   }
-  std::vector<std::string> header;
-  if (has_header)
-    for (const Field& f : first) header.push_back(lower(f.text));
-  const std::size_t field_count = first.size();
-
-  Selection selection;
+  if (layout.has_header)
+    for (const Field& f : first) layout.header.push_back(lower(f.text));
+  layout.field_count = first.size();
   if (!options.columns.empty()) {
-    selection = selectFromOptions(options.columns, header, field_count, name);
-  } else if (has_header) {
-    selection = selectFromHeader(header, name, lines.front().number);
-  } else if (field_count == 3) {
-    selection = {{0, 1, 2}};
+    layout.selection = selectFromOptions(options.columns, layout.header, layout.field_count, name);
+  } else if (layout.has_header) {
+    layout.selection = selectFromHeader(layout.header, name, line.number);
+  } else if (layout.field_count == 3) {
+    layout.selection = {{0, 1, 2}};
   } else {
-    throw InputError(name, lines.front().number, 1,
-                     "found " + std::to_string(field_count) +
+    throw InputError(name, line.number, 1,
+                     "found " + std::to_string(layout.field_count) +
                          " columns and no header; expected 3 (x y z), a header naming x,y,z, or --columns");
   }
+  layout.target.assign(layout.field_count, -1);
+  for (std::size_t g = 0; g < layout.selection.size(); ++g)
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      int& t = layout.target[layout.selection[g][axis]];
+      if (t >= 0) layout.fast = false;
+      t = static_cast<int>(3 * g + axis);
+    }
+  layout.fast = layout.fast && layout.selection.size() <= 16;
+  return layout;
+}
+
+// One data row into slot `row` of every group: the fast path, or the general one that names the error.
+void parseRow(std::string_view line, std::size_t number, std::size_t row, const Layout& layout, const std::string& name,
+              std::vector<Points3>& groups) {
+  double values[3 * 16];
+  if (layout.fast && fastRow(line, layout.delimiter, layout.field_count, layout.target, values)) {
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      groups[g][row] = Eigen::Vector3d(values[3 * g], values[3 * g + 1], values[3 * g + 2]);
+    return;
+  }
+  const std::vector<Field> fields = split(line, layout.delimiter);
+  if (fields.size() != layout.field_count)
+    throw InputError(name, number, 1,
+                     "found " + std::to_string(fields.size()) + " fields; expected " +
+                         std::to_string(layout.field_count) + " separated by " + delimiterName(layout.delimiter));
+  for (std::size_t g = 0; g < layout.selection.size(); ++g) {
+    Eigen::Vector3d p;
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      const Field& f = fields[layout.selection[g][axis]];
+      const std::string axis_name(1, "xyz"[axis]);
+      if (!parseNumber(f.text, p[static_cast<int>(axis)]))
+        throw InputError(name, number, f.column,
+                         "'" + std::string(f.text) + "' is not a number; expected a decimal " + axis_name);
+      if (!std::isfinite(p[static_cast<int>(axis)]))
+        throw InputError(name, number, f.column,
+                         "'" + std::string(f.text) + "' is not finite; expected a finite " + axis_name);
+    }
+    groups[g][row] = p;
+  }
+}
+
+// Moves each chunk's rows (rows[c] of them, written from slot[c] on) down over the gaps that blank and
+// comment lines left, and trims the groups to the rows read.
+void closeGaps(std::vector<Points3>& groups, const std::vector<std::size_t>& slot, const std::vector<std::size_t>& rows) {
+  std::size_t total = 0;
+  for (std::size_t c = 0; c < slot.size(); ++c) {
+    for (Points3& g : groups)
+      if (total != slot[c]) std::move(g.begin() + static_cast<std::ptrdiff_t>(slot[c]),
+                                      g.begin() + static_cast<std::ptrdiff_t>(slot[c] + rows[c]),
+                                      g.begin() + static_cast<std::ptrdiff_t>(total));
+    total += rows[c];
+  }
+  for (Points3& g : groups) g.resize(total);
+}
+
+}  // namespace
+
+// Sequential work is bounded by the header: the data are cut into chunks at line ends; threads count the
+// lines of each chunk and check it for binary bytes (one vectorised pass), the counts give every chunk
+// its first line number and its first output slot (prefix sums), and threads then parse the chunks in
+// place. Errors keep their order of precedence: empty file, binary data (its first line), the header, the
+// earliest bad row.
+PointSet parseTextPoints(std::string_view text, const std::string& name, const ReadOptions& options) {
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+  if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
+    throw InputError(name, 0, 0, "file is empty; expected rows of x,y,z numbers");
+  const FirstLine first = firstContentLine(text);
+  if (first.number == 0) {
+    checkNoBinary(text, name);
+    throw InputError(name, 0, 0, "file holds only comments; expected rows of x,y,z numbers");
+  }
+  Layout layout;
+  try {
+    layout = layoutOf(first, name, options);
+  } catch (...) {
+    checkNoBinary(text, name);  // binary data is the better explanation of a garbled first line
+    throw;
+  }
+  const std::size_t data_begin = layout.has_header ? first.next : first.begin;
+  std::vector<detail::TextChunk> chunks = detail::cutIntoChunks(text, data_begin, detail::kTextChunkBytes);
+  detail::scanChunks(text, chunks, layout.has_header ? first.number + 1 : first.number);
+  if (std::any_of(chunks.begin(), chunks.end(), [](const detail::TextChunk& c) { return c.binary; }) ||
+      detail::firstBinaryLine(text.substr(0, data_begin)) != 0)
+    checkNoBinary(text, name);
+
+  // Every line of a chunk gets a slot: a chunk's rows go from the lines before it on.
+  std::vector<std::size_t> slot(chunks.size()), rows(chunks.size(), 0);
+  std::size_t capacity = 0;
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    slot[c] = capacity;
+    capacity += chunks[c].lines;
+  }
+  std::vector<Points3> groups(layout.selection.size());
+  for (Points3& g : groups) g.resize(capacity);  // not touched here: each thread first-touches its slots
 
   PointSet set;
   set.source = name;
-  set.group_count = selection.size();
+  set.group_count = layout.selection.size();
   // Attributes only for a single group named by its header (a two-group file has no one set of them).
   AttributeColumns attributes;
-  if (options.attributes && has_header && selection.size() == 1) attributes = attributeColumns(header);
+  if (options.attributes && layout.has_header && layout.selection.size() == 1) attributes = attributeColumns(layout.header);
   const bool with_attributes = attributes.normal[0] >= 0 || attributes.intensity >= 0 || attributes.rgb[0] >= 0;
-  // Every row parsed into its slot, rows in parallel; a row the fast path does not take goes through the
-  // general path, which throws the error of the earliest bad row (parallelFor rethrows the smallest).
-  const std::size_t first_row = has_header ? 1 : 0, rows = lines.size() - first_row;
-  std::vector<Points3> groups(selection.size(), Points3(rows));
-  std::vector<int> target(field_count, -1);  // field -> 3 * group + axis, or -1
-  bool fast = true;
-  for (std::size_t g = 0; g < selection.size(); ++g)
-    for (std::size_t axis = 0; axis < 3; ++axis) {
-      int& t = target[selection[g][axis]];
-      if (t >= 0) fast = false;  // one field used twice (--columns 0,0,1): general path only
-      t = static_cast<int>(3 * g + axis);
-    }
-  const auto generalRow = [&](std::size_t row) {
-    const Line& line = lines[first_row + row];
-    const std::vector<Field> fields = split(line.text, delimiter);
-    if (fields.size() != field_count)
-      throw InputError(name, line.number, 1,
-                       "found " + std::to_string(fields.size()) + " fields; expected " +
-                           std::to_string(field_count) + " separated by " + delimiterName(delimiter));
-    for (std::size_t g = 0; g < selection.size(); ++g) {
-      Eigen::Vector3d p;
-      for (std::size_t axis = 0; axis < 3; ++axis) {
-        const Field& f = fields[selection[g][axis]];
-        const std::string axis_name(1, "xyz"[axis]);
-        if (!parseNumber(f.text, p[static_cast<int>(axis)]))
-          throw InputError(name, line.number, f.column,
-                           "'" + std::string(f.text) + "' is not a number; expected a decimal " + axis_name);
-        if (!std::isfinite(p[static_cast<int>(axis)]))
-          throw InputError(name, line.number, f.column,
-                           "'" + std::string(f.text) + "' is not finite; expected a finite " + axis_name);
-      }
-      groups[g][row] = p;
-    }
-  };
-  options.progress("reading points", 0, rows);
-  if (with_attributes) {  // `convert` with normals, intensity or colour: the general path, row by row
-    for (std::size_t row = 0; row < rows; ++row) {
-      generalRow(row);
-      const Line& line = lines[first_row + row];
-      readAttributes(split(line.text, delimiter), attributes, name, line.number, set);
-    }
-  } else {
-    parallelFor(rows, 0, [&](std::size_t row) {
-      double values[3 * 16];
-      if (fast && selection.size() <= 16 && fastRow(lines[first_row + row].text, delimiter, field_count, target, values)) {
-        for (std::size_t g = 0; g < selection.size(); ++g)
-          groups[g][row] = Eigen::Vector3d(values[3 * g], values[3 * g + 1], values[3 * g + 2]);
-      } else {
-        generalRow(row);
-      }
+  const auto parseChunk = [&](std::size_t c) {
+    std::size_t row = slot[c];
+    detail::forEachLine(text, chunks[c].begin, chunks[c].end, chunks[c].first_line, [&](std::string_view line, std::size_t number) {
+      if (!isContent(line)) return true;
+      parseRow(line, number, row, layout, name, groups);
+      if (with_attributes) readAttributes(split(line, layout.delimiter), attributes, name, number, set);
+      ++row;
+      return true;
     });
+    rows[c] = row - slot[c];
+  };
+  options.progress("reading points", 0, capacity);
+  if (with_attributes) {  // `convert` with normals, intensity or colour: row by row, attributes appended in order
+    for (std::size_t c = 0; c < chunks.size(); ++c) parseChunk(c);
+  } else {
+    parallelTasks(chunks.size(), 0, parseChunk);  // rethrows the error of the earliest chunk, its first bad row
   }
-  options.progress("reading points", rows, rows);
+  closeGaps(groups, slot, rows);
+  options.progress("reading points", groups.front().size(), groups.front().size());
   if (groups.front().empty())
     throw InputError(name, 0, 0, "header only, no data rows; expected rows of x,y,z numbers");
   if (groups.size() == 1) {
-    set.points = std::move(groups.front());
-    set.group.assign(set.points.size(), 0);
+    set.points = std::move(groups.front());  // one group: PointSet::group stays empty
   } else {
     for (std::size_t g = 0; g < groups.size(); ++g) {
       set.points.insert(set.points.end(), groups[g].begin(), groups[g].end());

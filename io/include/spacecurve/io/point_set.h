@@ -16,12 +16,13 @@ namespace spacecurve::io {
 /// \brief Points read from one file, in file order.
 /// \code
 ///   spacecurve::io::PointSet set = spacecurve::io::readPoints("samples/seed_table1.tsv");
-///   for (std::size_t i = 0; i < set.points.size(); ++i) use(set.points[i], set.group[i]);
+///   for (std::size_t i = 0; i < set.points.size(); ++i) use(set.points[i], set.groupOf(i));
 /// \endcode
 struct PointSet {
   Points3 points;
   /// Group of each point: a text file whose header repeats `x y z` (the paper's Table 1 prints two
-  /// groups side by side) yields one group per repetition, all of group 0 first.
+  /// groups side by side) yields one group per repetition, all of group 0 first. May be empty when
+  /// group_count == 1 (every point is in group 0; the readers then skip the index): use groupOf().
   std::vector<std::size_t> group;
   std::size_t group_count = 1;
   /// Points with a NaN or infinite coordinate that were dropped (holes of organized PCD/PLY clouds).
@@ -39,6 +40,9 @@ struct PointSet {
   /// The coordinates were stored as float32 (PCD/PLY float fields): text writers then print the shortest
   /// decimal that reads back to the same float, rather than to the same double.
   bool single_precision = false;
+
+  /// The group of point `i`: `group[i]`, or 0 when `group` is empty.
+  std::size_t groupOf(std::size_t i) const { return group.empty() ? 0 : group[i]; }
 };
 
 }  // namespace spacecurve::io
