@@ -13,6 +13,7 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/point_reader.h"
+#include "simple_decimal.h"
 #include "text_chunks.h"
 
 namespace spacecurve::io {
@@ -234,8 +235,10 @@ bool fastRow(std::string_view line, Delimiter delimiter, std::size_t field_count
     if (t >= 0) {
       if (a < b && *a == '+') ++a;
       if (a == b) return false;
-      const auto [stop, ec] = std::from_chars(a, b, out[t]);
-      if (ec != std::errc() || stop != b || !std::isfinite(out[t])) return false;
+      if (!detail::parseSimpleDecimal(a, b, out[t])) {
+        const auto [stop, ec] = std::from_chars(a, b, out[t]);
+        if (ec != std::errc() || stop != b || !std::isfinite(out[t])) return false;
+      }
     }
     if (delimiter != Delimiter::kWhitespace) {
       if (p == end) break;

@@ -2,11 +2,15 @@
 // Ground truth: rows of known values (i, -i / 4, 2.5 i) and line numbers counted here, byte by byte.
 #include <omp.h>
 
+#include <charconv>
+#include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "../../io/src/simple_decimal.h"
 #include "../../io/src/text_chunks.h"
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/point_reader.h"
@@ -130,6 +134,41 @@ TEST(TextChunks, BinaryDataIsNamedBeforeAnyRowErrorWhereverItIs) {
   std::string header = "a,b,c\n" + rows(20000, "\n", ",");
   header[header.size() - 10] = '\x07';
   EXPECT_EQ(errorLine(header), lineAt(header, header.size() - 10));
+}
+
+TEST(SimpleDecimal, GivesTheDoubleOfFromCharsOrLeavesTheTextToIt) {
+  // Ground truth: std::from_chars (correctly rounded) on random decimals of 1-20 digits, 0-22 after the point.
+  std::mt19937_64 rng(11);
+  const auto check = [](const std::string& s) {
+    double fast = 7, exact = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), exact);
+    ASSERT_TRUE(ec == std::errc() && end == s.data() + s.size()) << s;
+    if (detail::parseSimpleDecimal(s.data(), s.data() + s.size(), fast)) {
+      EXPECT_EQ(fast, exact) << s;
+      EXPECT_EQ(std::signbit(fast), std::signbit(exact)) << s;
+    }
+  };
+  std::size_t taken = 0;
+  for (int k = 0; k < 200000; ++k) {
+    std::string digits = std::to_string(rng());
+    digits = digits.substr(0, 1 + rng() % digits.size());
+    const std::size_t point = rng() % (digits.size() + 1);
+    std::string s = (rng() % 2 ? "-" : "") + digits.substr(0, point) + "." + digits.substr(point);
+    if (s == "." || s == "-.") continue;
+    check(s);
+    check(digits);
+    double v = 0;
+    taken += detail::parseSimpleDecimal(s.data(), s.data() + s.size(), v);
+  }
+  EXPECT_GT(taken, 100000u);  // most of them take the fast path
+  for (const std::string s : {"0", "-0", "-0.0", "5.", ".5", "9007199254740992", "9007199254740993", "0.1",
+                              "123456789012.3456789", "1e5", "0.0000000000000000000001", "00000000000000000001.5"})
+    check(s);
+  for (const std::string s : {"", "-", ".", "-.", "1e5", "inf", "nan", "1.2.3", "+1", "1 ", "0x10", "--1"}) {
+    double v = 7;
+    EXPECT_FALSE(detail::parseSimpleDecimal(s.data(), s.data() + s.size(), v)) << s;
+    EXPECT_EQ(v, 7);
+  }
 }
 
 }  // namespace
