@@ -1,6 +1,7 @@
 // Benchmark: reading point files. spacecurve's io::readPoints against a plain iostream reader and, for
 // PCD, pcl::io::loadPCDFile<pcl::PointXYZ> on the same file; for binary PCD also memcpy of the file's
-// data bytes (the memory-copy reference). Files (xyz, csv with a header, ascii PCD, binary PCD) of N points
+// data bytes (the memory-copy reference) and memcpy of as many bytes as the output holds (doubles: 24 B
+// per point, twice the file's 12). Files (xyz, csv with a header, ascii PCD, binary PCD) of N points
 // on a noisy cylinder are written once to --dir and read warm (page cache); each run in a forked child
 // (own peak RSS); runs interleaved; medians. MB/s is file bytes over seconds.
 //
@@ -207,11 +208,12 @@ int main(int argc, char** argv) {
     if (formats.find("pcd-binary") != std::string::npos) {
       writeBinaryPcd(base + "_binary.pcd", points);
       const std::string p = base + "_binary.pcd";
-      const std::size_t bytes = n * 12;
+      const std::size_t bytes = n * 12, output_bytes = n * sizeof(Eigen::Vector3d);
       cases.push_back({"binary PCD", p, {{"spacecurve io::readPoints", [p] { return runSpacecurve(p); }},
                                          {"pcl::io::loadPCDFile<PointXYZ>", [p] { return runPcl(p); }},
                                          {"iostream read + convert", [p] { return runIostreamBinary(p); }},
-                                         {"memcpy of the data bytes", [bytes] { return runMemcpy(bytes); }}}});
+                                         {"memcpy of the data bytes", [bytes] { return runMemcpy(bytes); }},
+                                         {"memcpy of 24 B/point (output size)", [output_bytes] { return runMemcpy(output_bytes); }}}});
     }
     for (const Case& c : cases) {
       const double mb = static_cast<double>(std::filesystem::file_size(c.path)) / 1e6;
