@@ -25,7 +25,6 @@ class MappedFile {
       const auto size = static_cast<std::size_t>(st.st_size);
       void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
       if (p != MAP_FAILED) {
-        ::madvise(p, size, MADV_SEQUENTIAL);
         data_ = static_cast<const char*>(p);
         size_ = size;
       }

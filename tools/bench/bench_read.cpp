@@ -3,10 +3,13 @@
 // data bytes (the memory-copy reference) and memcpy of as many bytes as the output holds (doubles: 24 B
 // per point, twice the file's 12). Files (xyz, csv with a header, ascii PCD, binary PCD) of N points
 // on a noisy cylinder are written once to --dir and read warm (page cache); each run in a forked child
-// (own peak RSS); runs interleaved; medians. MB/s is file bytes over seconds.
+// (own peak RSS); runs interleaved; medians. MB/s is file bytes over seconds;
+// CPU s is the CPU time of all the process's threads over the same span (the work, on a shared machine).
 //
 //   bench_read [--sizes 100000,1000000,10000000] [--repeat 5] [--dir /tmp/spacecurve-bench-read] [--formats xyz,csv,pcd-ascii,pcd-binary]
 #include <sys/stat.h>
+
+#include <time.h>
 
 #include <charconv>
 #include <chrono>
@@ -32,9 +35,16 @@
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+// CPU seconds of the whole process (all its threads): on a shared machine the work done, whatever the wait.
+double cpuNow() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 struct Outcome {
   double seconds = 0;
+  double cpu_seconds = 0;
   std::size_t points = 0;
   double checksum = 0;  // sum of x + y + z: every reader must agree
   long peak_kb = 0;
@@ -83,8 +93,10 @@ void writeBinaryPcd(const std::string& path, const std::vector<Eigen::Vector3f>&
 Outcome runSpacecurve(const std::string& path) {
   Outcome o;
   const auto t = Clock::now();
+  const double cpu = cpuNow();
   const spacecurve::io::PointSet set = spacecurve::io::readPoints(path);
   o.seconds = since(t);
+  o.cpu_seconds = cpuNow() - cpu;
   o.points = set.points.size();
   for (const auto& q : set.points) o.checksum += q.sum();
   o.ok = true;
@@ -94,9 +106,11 @@ Outcome runSpacecurve(const std::string& path) {
 Outcome runPcl(const std::string& path) {
   Outcome o;
   const auto t = Clock::now();
+  const double cpu = cpuNow();
   pcl::PointCloud<pcl::PointXYZ> c;
   if (pcl::io::loadPCDFile<pcl::PointXYZ>(path, c) < 0) return o;
   o.seconds = since(t);
+  o.cpu_seconds = cpuNow() - cpu;
   o.points = c.size();
   for (const auto& q : c) o.checksum += static_cast<double>(q.x) + q.y + q.z;
   o.ok = true;
@@ -107,6 +121,7 @@ Outcome runPcl(const std::string& path) {
 Outcome runIostream(const std::string& path, bool csv) {
   Outcome o;
   const auto t = Clock::now();
+  const double cpu = cpuNow();
   std::ifstream in(path);
   spacecurve::Points3 points;
   std::string line;
@@ -124,6 +139,7 @@ Outcome runIostream(const std::string& path, bool csv) {
     while (in >> p.x() >> p.y() >> p.z()) points.push_back(p);
   }
   o.seconds = since(t);
+  o.cpu_seconds = cpuNow() - cpu;
   o.points = points.size();
   for (const auto& q : points) o.checksum += q.sum();
   o.ok = true;
@@ -134,6 +150,7 @@ Outcome runIostream(const std::string& path, bool csv) {
 Outcome runIostreamBinary(const std::string& path) {
   Outcome o;
   const auto t = Clock::now();
+  const double cpu = cpuNow();
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::size_t n = 0;
@@ -146,6 +163,7 @@ Outcome runIostreamBinary(const std::string& path) {
   spacecurve::Points3 points(n);
   for (std::size_t i = 0; i < n; ++i) points[i] = Eigen::Vector3d(raw[3 * i], raw[3 * i + 1], raw[3 * i + 2]);
   o.seconds = since(t);
+  o.cpu_seconds = cpuNow() - cpu;
   o.points = points.size();
   for (const auto& q : points) o.checksum += q.sum();
   o.ok = true;
@@ -157,9 +175,11 @@ Outcome runMemcpy(std::size_t bytes) {
   std::vector<char> from(bytes, 1);
   Outcome o;
   const auto t = Clock::now();
+  const double cpu = cpuNow();
   char* to = static_cast<char*>(std::malloc(bytes));
   std::memcpy(to, from.data(), bytes);
   o.seconds = since(t);
+  o.cpu_seconds = cpuNow() - cpu;
   o.checksum = to[bytes / 2];
   std::free(to);
   o.ok = true;
@@ -177,8 +197,8 @@ int main(int argc, char** argv) {
       });
   std::filesystem::create_directories(dir);
   spacecurve::bench::Growth growth;
-  std::printf("| points | file | MB | reader | median s (of %d) | MB/s | peak RSS MB | ratio to spacecurve |\n", args.repeat);
-  std::printf("|---:|---|---:|---|---:|---:|---:|---:|\n");
+  std::printf("| points | file | MB | reader | median s (of %d) | MB/s | CPU s | MB per CPU s | peak RSS MB | ratio to spacecurve |\n", args.repeat);
+  std::printf("|---:|---|---:|---|---:|---:|---:|---:|---:|---:|\n");
   for (const std::size_t n : args.sizes) {
     const auto points = cloud(n);
     struct Case {
@@ -228,9 +248,9 @@ int main(int argc, char** argv) {
         growth.add(c.format + ", " + c.readers[r].first, static_cast<double>(n), o.seconds);
         const bool agrees = c.readers[r].first.rfind("memcpy", 0) == 0 ||
                             (o.points == med[0].points && std::abs(o.checksum - med[0].checksum) <= 1e-6 * (1 + std::abs(med[0].checksum)));
-        std::printf("| %zu | %s | %.1f | %s%s | %.4f | %.0f | %.0f | %s |\n", n, c.format.c_str(), mb,
+        std::printf("| %zu | %s | %.1f | %s%s | %.4f | %.0f | %.4f | %.0f | %.0f | %s |\n", n, c.format.c_str(), mb,
                     c.readers[r].first.c_str(), o.ok ? (agrees ? "" : " (DISAGREES)") : " (failed)", o.seconds, mb / o.seconds,
-                    o.peak_kb / 1024.0, r == 0 ? "1x" : (std::to_string(o.seconds / med[0].seconds).substr(0, 5) + "x").c_str());
+                    o.cpu_seconds, mb / o.cpu_seconds, o.peak_kb / 1024.0, r == 0 ? "1x" : (std::to_string(o.seconds / med[0].seconds).substr(0, 5) + "x").c_str());
       }
       std::fflush(stdout);
     }

@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "spacecurve/common/parallel.h"
@@ -57,7 +58,13 @@ void parallelTasks(std::size_t n, int num_threads, F&& task) {
     }
   };
   const int helpers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(1, resolveThreads(num_threads))), n)) - 1;
-  for (int h = 0; h < helpers; ++h) std::thread([shared, work, n] { work(*shared, n); }).detach();
+  for (int h = 0; h < helpers; ++h) {
+    try {
+      std::thread([shared, work, n] { work(*shared, n); }).detach();
+    } catch (const std::system_error&) {
+      break;  // no thread to be had: the caller does the rest
+    }
+  }
   work(*shared, n);
   std::unique_lock<std::mutex> lock(shared->mutex);
   shared->finished.wait(lock, [&] { return shared->done == n; });
