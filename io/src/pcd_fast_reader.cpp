@@ -16,7 +16,6 @@
 #include <vector>
 
 #include "mapped_file.h"
-#include "spacecurve/common/huge_pages.h"
 #include "spacecurve/common/parallel.h"
 #include "spacecurve/common/parallel_tasks.h"
 
@@ -174,7 +173,6 @@ std::optional<PointSet> readPcdFast(const std::string& path) {
 
   const std::size_t n = static_cast<std::size_t>(points);
   Points3 raw(n);  // not touched yet: the threads that convert first-touch it
-  adviseHugePages(raw.data(), n * sizeof(Eigen::Vector3d));
   std::size_t non_finite = 0;
   if (data[0] == "binary") {
     if (text.size() - pos < points * step) return std::nullopt;

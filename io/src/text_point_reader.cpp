@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "spacecurve/common/error.h"
-#include "spacecurve/common/huge_pages.h"
 #include "spacecurve/io/point_reader.h"
 #include "simple_decimal.h"
 #include "text_chunks.h"
@@ -416,10 +415,7 @@ PointSet parseTextPoints(std::string_view text, const std::string& name, const R
     capacity += chunks[c].lines;
   }
   std::vector<Points3> groups(layout.selection.size());
-  for (Points3& g : groups) {
-    g.resize(capacity);  // not touched here: each thread first-touches its slots
-    adviseHugePages(g.data(), capacity * sizeof(Eigen::Vector3d));
-  }
+  for (Points3& g : groups) g.resize(capacity);  // not touched here: each thread first-touches its slots
 
   PointSet set;
   set.source = name;
