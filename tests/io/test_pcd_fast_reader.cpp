@@ -81,6 +81,30 @@ TEST_F(PcdFastReader, AgreesWithPclOnAsciiAndBinaryWithOtherFieldsHolesAndAViewp
   }
 }
 
+TEST_F(PcdFastReader, ManyBlocksWithHolesAgreeWithPclOnOneAndTwoThreads) {
+  // 600,000 rows: past the one-thread limit (2^19), ten blocks of 65,536 rows; NaN holes at the first and
+  // last row of a block and at the very end, closed up in order. Reference: PCL's reader.
+  const std::size_t n = 600000;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  cloud.resize(n);
+  for (std::size_t i = 0; i < n; ++i) cloud[i] = pcl::PointXYZ(static_cast<float>(i), -0.25f * static_cast<float>(i), 1.5f);
+  for (const std::size_t hole : {std::size_t{65535}, std::size_t{65536}, std::size_t{131071}, n - 1})
+    cloud[hole].y = std::numeric_limits<float>::quiet_NaN();
+  cloud.is_dense = false;
+  pcl::io::savePCDFileBinary(path("many.pcd"), cloud);
+  const Points3 want = pclPoints<pcl::PointXYZ>(path("many.pcd"));
+  ASSERT_EQ(want.size(), n - 4);
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    const auto fast = detail::readPcdFast(path("many.pcd"));
+    ASSERT_TRUE(fast.has_value());
+    EXPECT_EQ(fast->nan_dropped, 4u);
+    EXPECT_TRUE(fast->points == want) << threads << " threads";
+    EXPECT_TRUE(fast->group.empty());
+  }
+  omp_set_num_threads(2);
+}
+
 TEST_F(PcdFastReader, DoubleCoordinatesInBinary) {
   std::ofstream out(path("d.pcd"), std::ios::binary);
   out << "VERSION .7\nFIELDS intensity x y z\nSIZE 2 8 8 8\nTYPE U F F F\nCOUNT 1 1 1 1\nWIDTH 2\nHEIGHT 1\n"
