@@ -1,5 +1,5 @@
 // Fast PCD path: mmap, header parsed by hand, binary rows copied field by field, ascii rows parsed with
-// std::from_chars (float fields as float, as PCL does), rows in parallel.
+// std::from_chars (float fields as float, as PCL does), chunks of rows in parallel.
 #include "pcd_fast_reader.h"
 
 #include <cctype>
@@ -16,7 +16,8 @@
 #include <vector>
 
 #include "mapped_file.h"
-#include "spacecurve/common/parallel.h"
+#include "simple_decimal.h"
+#include "text_chunks.h"
 #include "spacecurve/common/parallel_tasks.h"
 
 namespace spacecurve::io::detail {
@@ -53,10 +54,15 @@ bool coordinate(std::string_view t, bool is_float, double& v) {
   if (a < b && *a == '+') ++a;
   if (is_float) {
     float f = 0;
+    if (parseSimpleDecimal(a, b, f)) {
+      v = f;
+      return true;
+    }
     const auto [end, ec] = std::from_chars(a, b, f);
     v = f;
     return ec == std::errc() && end == b;
   }
+  if (parseSimpleDecimal(a, b, v)) return true;
   const auto [end, ec] = std::from_chars(a, b, v);
   return ec == std::errc() && end == b;
 }
@@ -97,6 +103,68 @@ std::size_t convertBinary(const char* body, std::size_t step, const Axis (&axes)
   std::size_t total = 0;
   for (const std::size_t b : non_finite) total += b;
   return total;
+}
+
+// One ascii row (leading blanks skipped) into `p`: false unless it holds exactly `tokens` values and the
+// x, y, z ones parse.
+bool asciiRow(std::string_view line, const Axis (&axes)[3], std::size_t tokens, Eigen::Vector3d& p) {
+  std::size_t k = 0, at = 0;
+  int done = 0;
+  while (at < line.size()) {
+    while (at < line.size() && blank(line[at])) ++at;
+    if (at == line.size()) break;
+    const std::size_t start = at;
+    while (at < line.size() && !blank(line[at])) ++at;
+    for (int a = 0; a < 3; ++a)
+      if (axes[a].token == k) {
+        if (!coordinate(line.substr(start, at - start), axes[a].is_float, p[a])) return false;
+        ++done;
+      }
+    ++k;
+  }
+  return k == tokens && done == 3;
+}
+
+// The first out.size() non-blank lines from `pos` on as ascii rows (blank lines skipped, as PCL does):
+// the body cut into chunks at line ends, threads count each chunk's non-blank lines, the counts give each
+// chunk its first row (a prefix sum), threads parse their chunks. False if a row is irregular (a comment,
+// the wrong number of values) or rows are missing: the caller leaves the file to the checked PCL path.
+bool parseAscii(std::string_view text, std::size_t pos, const Axis (&axes)[3], std::size_t tokens, Points3& out) {
+  const std::size_t n = out.size();
+  const std::vector<TextChunk> chunks = cutIntoChunks(text, pos, kTextChunkBytes);
+  const auto firstNonBlank = [](std::string_view line) {
+    std::size_t first = 0;
+    while (first < line.size() && blank(line[first])) ++first;
+    return first;
+  };
+  std::vector<std::size_t> slot(chunks.size() + 1, 0);
+  parallelTasks(chunks.size(), 0, [&](std::size_t c) {
+    std::size_t rows = 0;
+    forEachLine(text, chunks[c].begin, chunks[c].end, 0, [&](std::string_view line, std::size_t) {
+      rows += firstNonBlank(line) < line.size();
+      return true;
+    });
+    slot[c + 1] = rows;
+  });
+  for (std::size_t c = 0; c < chunks.size(); ++c) slot[c + 1] += slot[c];
+  if (slot.back() < n) return false;
+  std::atomic<bool> bad{false};
+  parallelTasks(chunks.size(), 0, [&](std::size_t c) {
+    std::size_t row = slot[c];
+    if (row >= n) return;
+    forEachLine(text, chunks[c].begin, chunks[c].end, 0, [&](std::string_view line, std::size_t) {
+      const std::size_t first = firstNonBlank(line);
+      if (first == line.size()) return true;
+      if (row == n) return false;  // past the last point: not read, as PCL does
+      if (line[first] == '#' || !asciiRow(line.substr(first), axes, tokens, out[row])) {
+        bad = true;
+        return false;
+      }
+      ++row;
+      return true;
+    });
+  });
+  return !bad;
 }
 
 }  // namespace
@@ -178,40 +246,7 @@ std::optional<PointSet> readPcdFast(const std::string& path) {
     if (text.size() - pos < points * step) return std::nullopt;
     non_finite = convertBinary(text.data() + pos, static_cast<std::size_t>(step), axes, raw);
   } else if (data[0] == "ascii") {
-    std::vector<std::string_view> rows;
-    rows.reserve(n);
-    while (rows.size() < n && pos < text.size()) {
-      std::size_t end = text.find('\n', pos);
-      if (end == std::string_view::npos) end = text.size();
-      const std::string_view line = text.substr(pos, end - pos);
-      pos = end + 1;
-      std::size_t first = 0;
-      while (first < line.size() && blank(line[first])) ++first;
-      if (first == line.size()) continue;      // blank lines are skipped, as PCL does
-      if (line[first] == '#') return std::nullopt;  // leave anything unusual to PCL
-      rows.push_back(line.substr(first));
-    }
-    if (rows.size() < n) return std::nullopt;
-    std::atomic<bool> bad{false};
-    parallelFor(n, 0, [&](std::size_t i) {
-      const std::string_view line = rows[i];
-      std::size_t k = 0, at = 0;
-      int done = 0;
-      while (at < line.size()) {
-        while (at < line.size() && blank(line[at])) ++at;
-        if (at == line.size()) break;
-        const std::size_t start = at;
-        while (at < line.size() && !blank(line[at])) ++at;
-        for (int a = 0; a < 3; ++a)
-          if (axes[a].token == k) {
-            if (!coordinate(line.substr(start, at - start), axes[a].is_float, raw[i][a])) bad = true;
-            ++done;
-          }
-        ++k;
-      }
-      if (k != tokens_per_row || done != 3) bad = true;
-    });
-    if (bad) return std::nullopt;
+    if (!parseAscii(text, pos, axes, static_cast<std::size_t>(tokens_per_row), raw)) return std::nullopt;
     non_finite = static_cast<std::size_t>(std::count_if(raw.begin(), raw.end(), [](const Eigen::Vector3d& p) { return !p.allFinite(); }));
   } else {
     return std::nullopt;  // binary_compressed: PCL

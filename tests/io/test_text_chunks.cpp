@@ -164,6 +164,23 @@ TEST(SimpleDecimal, GivesTheDoubleOfFromCharsOrLeavesTheTextToIt) {
   for (const std::string s : {"0", "-0", "-0.0", "5.", ".5", "9007199254740992", "9007199254740993", "0.1",
                               "123456789012.3456789", "1e5", "0.0000000000000000000001", "00000000000000000001.5"})
     check(s);
+  // Float: from_chars<float> on random decimals of up to 7 or 9 digits.
+  std::size_t floats = 0;
+  for (int k = 0; k < 200000; ++k) {
+    std::string digits = std::to_string(rng() % (k % 2 ? 10000000u : 1000000000u));  // 7 or 9 digits
+    const std::size_t point = rng() % (digits.size() + 1);
+    const std::string s = (rng() % 2 ? "-" : "") + digits.substr(0, point) + "." + digits.substr(point);
+    if (s == "." || s == "-.") continue;
+    float fast = 7, exact = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), exact);
+    ASSERT_TRUE(ec == std::errc() && end == s.data() + s.size()) << s;
+    if (detail::parseSimpleDecimal(s.data(), s.data() + s.size(), fast)) {
+      ++floats;
+      ASSERT_EQ(fast, exact) << s;
+      ASSERT_EQ(std::signbit(fast), std::signbit(exact)) << s;
+    }
+  }
+  EXPECT_GT(floats, 80000u);  // all of the 7-digit ones
   for (const std::string s : {"", "-", ".", "-.", "1e5", "inf", "nan", "1.2.3", "+1", "1 ", "0x10", "--1"}) {
     double v = 7;
     EXPECT_FALSE(detail::parseSimpleDecimal(s.data(), s.data() + s.size(), v)) << s;
