@@ -120,7 +120,6 @@ PointSet fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path, cons
     set.points.push_back(p);
     readAttributes(point, attributes, set);
   }
-  set.group.assign(set.points.size(), 0);
   if (set.points.empty())
     throw InputError(path, 0, 0,
                      "holds no finite points (" + std::to_string(set.nan_dropped) +
