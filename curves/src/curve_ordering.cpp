@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <limits>
 #include <numeric>
 #include <string>
-#include <tuple>
 
 #include <Eigen/Geometry>
 
@@ -16,16 +14,22 @@
 #include "spacecurve/common/kd_tree.h"
 #include "spacecurve/common/parallel.h"
 #include "spacecurve/common/statistics.h"
+#include "spacecurve/curves/radix_sort.h"
 
 namespace spacecurve::curves {
 namespace {
 
+// Everything below works on the points renumbered in Morton (Z-curve) order, "vertex" ids: neighbours
+// in space are then neighbours in memory, which the k-NN queries, the union-find and the breadth-first
+// searches over a million vertices need. Every tie is still broken by the caller's indices (`perm`), so
+// the result is the one of the same algorithm on the caller's numbering.
+using Id = std::uint32_t;
+constexpr Id kNone = std::numeric_limits<Id>::max();
+
 struct Edge {
-  std::size_t a, b;
   double length;
+  Id a, b;  // vertex ids
 };
-
-
 
 // Indices of `points` sorted by the Morton code of their cell in a 2^21 grid over the bounding box.
 std::vector<std::size_t> mortonOrder(const Points3& points) {
@@ -51,69 +55,146 @@ std::vector<std::size_t> mortonOrder(const Points3& points) {
                     spread(static_cast<std::uint64_t>(c.z())) << 2,
                 i};
   });
-  parallelSort(keyed.begin(), keyed.end(), std::less<>());
+  radixSortByKey(keyed, [](const auto& k) { return k.first; });  // stable: equal codes by index
   std::vector<std::size_t> order(points.size());
   for (std::size_t j = 0; j < order.size(); ++j) order[j] = keyed[j].second;
   return order;
 }
 
-// Minimum spanning forest of the k-nearest-neighbour graph.
-std::vector<Edge> spanningForest(const Points3& points, int k) {
-  // The tree and its queries work on a copy in Morton (Z-curve) order: shuffled input then stays cache
-  // friendly. Edges are stated in the caller's indices, so the result does not depend on the copy.
-  const std::vector<std::size_t> perm = mortonOrder(points);
-  Points3 sorted(points.size());
-  for (std::size_t j = 0; j < perm.size(); ++j) sorted[j] = points[perm[j]];
-  const KdTree3 tree(sorted);
-  // The queries in parallel, each point's edges in its own slots (k per point, unused ones marked), so
-  // the edge list is the same for any thread count; then one parallel sort on a total order.
-  const std::size_t per = static_cast<std::size_t>(k), none = std::numeric_limits<std::size_t>::max();
-  std::vector<Edge> slots(points.size() * per, Edge{none, none, 0.0});
-  parallelFor(points.size(), 0, [&](std::size_t j) {
+// Union-find over vertex ids with path halving (the forest, not the roots, is what the callers use).
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), Id{0}); }
+  Id find(Id i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+  bool join(Id a, Id b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return false;
+    parent_[std::max(a, b)] = std::min(a, b);
+    return true;
+  }
+
+ private:
+  std::vector<Id> parent_;
+};
+
+// The points in vertex order and the caller's index of each vertex.
+struct Renumbered {
+  std::vector<std::size_t> perm;  // vertex -> caller's index
+  Points3 points;                 // points[v] = caller's points[perm[v]]
+};
+
+// Minimum spanning forest of the k-nearest-neighbour graph (Kruskal), in vertex ids. The order of the
+// edges is (length, smaller caller index, larger caller index): a strict total order, so the forest is
+// unique and the same for any thread count.
+std::vector<Edge> spanningForest(const Renumbered& r, int k) {
+  const std::size_t n = r.points.size(), per = static_cast<std::size_t>(k);
+  const KdTree3 tree(r.points);
+  // The queries in parallel, each vertex's neighbours in its own k slots (unused ones marked).
+  std::vector<Id> other(n * per, kNone);
+  std::vector<double> length(n * per, 0.0);
+  parallelFor(n, 0, [&](std::size_t v) {
     std::size_t used = 0;
-    const std::size_t i = perm[j];
-    for (const auto& n : tree.nearest(sorted[j], per + 1)) {
-      const std::size_t other = perm[n.index];
-      if (other == i || used == per) continue;
-      slots[j * per + used++] = other > i ? Edge{i, other, n.distance} : Edge{other, i, n.distance};
+    for (const auto& nb : tree.nearest(r.points[v], per + 1)) {
+      if (nb.index == v || used == per) continue;
+      other[v * per + used] = static_cast<Id>(nb.index);
+      length[v * per + used++] = nb.distance;
+    }
+  });
+  // Each undirected edge once: from its smaller vertex, or from the larger one when the smaller one's
+  // list does not hold it. The distance is symmetric (squares of negated differences), so either end
+  // gives the same length.
+  const auto lists = [&](std::size_t v, Id w) {
+    for (std::size_t s = v * per; s < (v + 1) * per; ++s)
+      if (other[s] == w) return true;
+    return false;
+  };
+  std::vector<char> keep(n * per, 0);
+  parallelFor(n, 0, [&](std::size_t v) {
+    for (std::size_t s = v * per; s < (v + 1) * per; ++s) {
+      const Id w = other[s];
+      keep[s] = w != kNone && (w > v || !lists(w, static_cast<Id>(v)));
     }
   });
   std::vector<Edge> edges;
-  edges.reserve(slots.size());
-  for (const Edge& e : slots)
-    if (e.a != none) edges.push_back(e);
-  std::vector<Edge>().swap(slots);
-  parallelSort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
-    return std::tie(x.length, x.a, x.b) < std::tie(y.length, y.a, y.b);
-  });
-  edges.erase(std::unique(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.a == y.a && x.b == y.b; }),
-              edges.end());
-  DisjointSets sets(points.size());
+  edges.reserve(n * per / 2 + n);
+  for (std::size_t s = 0; s < n * per; ++s)
+    if (keep[s]) edges.push_back({length[s], static_cast<Id>(s / per), other[s]});
+  std::vector<char>().swap(keep);
+  std::vector<Id>().swap(other);
+  std::vector<double>().swap(length);
+  radixSortByKey(edges, [](const Edge& e) { return orderedKey(e.length); });
+  // Equal lengths (regular spacing, repeated points) by the caller's indices.
+  const auto callers = [&](const Edge& e) { return std::minmax(r.perm[e.a], r.perm[e.b]); };
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j].length == edges[i].length) ++j;
+    if (j - i > 1)
+      std::sort(edges.begin() + static_cast<std::ptrdiff_t>(i), edges.begin() + static_cast<std::ptrdiff_t>(j),
+                [&](const Edge& x, const Edge& y) { return callers(x) < callers(y); });
+    i = j;
+  }
+  UnionFind sets(n);
   std::vector<Edge> forest;
-  for (const Edge& e : edges)
+  forest.reserve(n - 1);
+  for (const Edge& e : edges) {
     if (sets.join(e.a, e.b)) forest.push_back(e);
+    if (forest.size() + 1 == n) break;  // one tree already
+  }
   return forest;
 }
 
-using Adjacency = std::vector<std::vector<std::pair<std::size_t, double>>>;
+// Tree adjacency in compressed rows: the neighbours of v are to[first[v] .. first[v + 1]).
+struct Adjacency {
+  std::vector<std::size_t> first;
+  std::vector<Id> to;
+  std::vector<double> length;
+};
 
-// Farthest vertex from `from` along the tree and the parent links of the search.
-std::size_t farthest(const Adjacency& adj, std::size_t from, std::vector<std::size_t>& parent) {
-  std::vector<double> dist(adj.size(), -1.0);
-  parent.assign(adj.size(), std::numeric_limits<std::size_t>::max());
-  std::deque<std::size_t> queue{from};
+Adjacency adjacency(std::size_t n, const std::vector<Edge>& edges) {
+  Adjacency adj;
+  adj.first.assign(n + 1, 0);
+  for (const Edge& e : edges) {
+    ++adj.first[e.a + 1];
+    ++adj.first[e.b + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v) adj.first[v + 1] += adj.first[v];
+  adj.to.resize(adj.first[n]);
+  adj.length.resize(adj.first[n]);
+  std::vector<std::size_t> fill(adj.first.begin(), adj.first.end() - 1);
+  for (const Edge& e : edges) {
+    adj.to[fill[e.a]] = e.b;
+    adj.length[fill[e.a]++] = e.length;
+    adj.to[fill[e.b]] = e.a;
+    adj.length[fill[e.b]++] = e.length;
+  }
+  return adj;
+}
+
+// Farthest vertex from `from` along the tree (ties: the smaller caller index) and the parent links.
+// In a tree the distances and parents do not depend on the visiting order.
+Id farthest(const Adjacency& adj, const std::vector<std::size_t>& perm, Id from, std::vector<Id>& parent) {
+  const std::size_t n = adj.first.size() - 1;
+  std::vector<double> dist(n, -1.0);
+  parent.assign(n, kNone);
+  std::vector<Id> queue{from};
+  queue.reserve(n);
   dist[from] = 0.0;
-  std::size_t best = from;
-  while (!queue.empty()) {
-    const std::size_t v = queue.front();
-    queue.pop_front();
-    if (dist[v] > dist[best] || (dist[v] == dist[best] && v < best)) best = v;
-    for (const auto& [w, len] : adj[v])
+  Id best = from;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Id v = queue[head];
+    if (dist[v] > dist[best] || (dist[v] == dist[best] && perm[v] < perm[best])) best = v;
+    for (std::size_t e = adj.first[v]; e < adj.first[v + 1]; ++e) {
+      const Id w = adj.to[e];
       if (dist[w] < 0.0) {
-        dist[w] = dist[v] + len;
+        dist[w] = dist[v] + adj.length[e];
         parent[w] = v;
         queue.push_back(w);
       }
+    }
   }
   return best;
 }
@@ -134,31 +215,46 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
     throw ConfigError("curve ordering: neighbours >= 2, max gap > 1, max closing gap > 0");
   const std::size_t n = points.size();
   if (n < 2) throw DataError("ordering needs at least 2 points, got " + std::to_string(n));
-  const std::vector<Edge> forest = spanningForest(points, config.neighbours);
+  if (n >= kNone) throw DataError("ordering takes fewer than 2^32 - 1 points, got " + std::to_string(n));
+  Renumbered r;
+  r.perm = mortonOrder(points);
+  r.points.resize(n);
+  parallelFor(n, 0, [&](std::size_t v) { r.points[v] = points[r.perm[v]]; });
+  const Points3& at = r.points;  // by vertex id
+  const std::vector<Edge> forest = spanningForest(r, config.neighbours);
   std::vector<double> lengths;  // repeated points give zero-length edges: they do not set the spacing
+  lengths.reserve(forest.size());
   for (const Edge& e : forest)
     if (e.length > 0.0) lengths.push_back(e.length);
-  const double typical = median(lengths);
+  const double typical = median(std::move(lengths));
   if (!(typical > 0.0) && std::all_of(points.begin(), points.end(), [&](const auto& p) { return p == points[0]; }))
     throw DegenerateError("all " + std::to_string(n) + " points are at the same place, they define no curve; expected points spread along a curve");
 
   // Separate curves: components of the forest without its too-long edges.
-  DisjointSets sets(n);
-  Adjacency adj(n);
+  std::vector<Edge> kept;
+  kept.reserve(forest.size());
+  UnionFind sets(n);
   for (const Edge& e : forest) {
     if (e.length > config.max_gap * typical) continue;
     sets.join(e.a, e.b);
-    adj[e.a].push_back({e.b, e.length});
-    adj[e.b].push_back({e.a, e.length});
+    kept.push_back(e);
   }
-  std::vector<std::size_t> size_of(n, 0);
-  for (std::size_t i = 0; i < n; ++i) ++size_of[sets.find(i)];
+  const Adjacency adj = adjacency(n, kept);
+  std::vector<Edge>().swap(kept);
+  // Each curve's size and smallest caller index (the one the search for the backbone starts from).
+  std::vector<std::size_t> size_of(n, 0), smallest(n, std::numeric_limits<std::size_t>::max());
+  std::vector<Id> component(n);
+  for (Id v = 0; v < n; ++v) {
+    const Id c = component[v] = sets.find(v);
+    ++size_of[c];
+    smallest[c] = std::min(smallest[c], r.perm[v]);
+  }
   CurveOrderingResult result;
-  std::size_t root = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (size_of[i] > 0) {
-      result.curve_sizes.push_back(size_of[i]);
-      if (size_of[i] > size_of[root]) root = i;
+  Id root = kNone;  // the largest curve; of equal ones, the one with the smallest caller index
+  for (Id c = 0; c < n; ++c)
+    if (size_of[c] > 0) {
+      result.curve_sizes.push_back(size_of[c]);
+      if (root == kNone || size_of[c] > size_of[root] || (size_of[c] == size_of[root] && smallest[c] < smallest[root])) root = c;
     }
   std::sort(result.curve_sizes.rbegin(), result.curve_sizes.rend());
   if (result.curve_sizes.size() > 1 && !config.keep_largest) {
@@ -171,62 +267,78 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
                     sizes + "); expected one curve, or --largest-curve to keep the biggest");
   }
   result.dropped = n - size_of[root];
+  Id start = root;  // the vertex of the curve's smallest caller index
+  for (Id v = 0; v < n; ++v)
+    if (component[v] == root && r.perm[v] == smallest[root]) start = v;
+  std::vector<Id>().swap(component);
 
   // Backbone: the longest path of the tree.
-  std::vector<std::size_t> parent;
-  const std::size_t end_a = farthest(adj, root, parent);
-  const std::size_t end_b = farthest(adj, end_a, parent);
-  std::vector<std::size_t> path;
-  for (std::size_t v = end_b; v != std::numeric_limits<std::size_t>::max(); v = parent[v]) path.push_back(v);
+  std::vector<Id> parent;
+  const Id end_a = farthest(adj, r.perm, start, parent);
+  const Id end_b = farthest(adj, r.perm, end_a, parent);
+  std::vector<Id> path;
+  for (Id v = end_b; v != kNone; v = parent[v]) path.push_back(v);
   std::reverse(path.begin(), path.end());  // from end_a to end_b
 
   // Arc length along the backbone and its local direction (over a window, so noise averages out).
   const std::size_t m = path.size();
   std::vector<double> s(m, 0.0);
-  for (std::size_t i = 1; i < m; ++i) s[i] = s[i - 1] + (points[path[i]] - points[path[i - 1]]).norm();
-  std::vector<std::size_t> on_path(n, std::numeric_limits<std::size_t>::max());
-  for (std::size_t i = 0; i < m; ++i) on_path[path[i]] = i;
+  for (std::size_t i = 1; i < m; ++i) s[i] = s[i - 1] + (at[path[i]] - at[path[i - 1]]).norm();
+  std::vector<Id> anchor(n, kNone);  // the backbone position each vertex's branch hangs from
+  std::vector<char> on_path(n, 0);
+  std::vector<Id> queue;
+  queue.reserve(size_of[root]);
+  for (std::size_t i = 0; i < m; ++i) {
+    anchor[path[i]] = static_cast<Id>(i);
+    on_path[path[i]] = 1;
+    queue.push_back(path[i]);
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head) {  // branches inherit the backbone vertex they hang from
+    const Id v = queue[head];
+    for (std::size_t e = adj.first[v]; e < adj.first[v + 1]; ++e)
+      if (anchor[adj.to[e]] == kNone) {
+        anchor[adj.to[e]] = anchor[v];
+        queue.push_back(adj.to[e]);
+      }
+  }
   const auto direction = [&](std::size_t i) {
     const std::size_t lo = i >= 3 ? i - 3 : 0, hi = std::min(m - 1, i + 3);
-    const Eigen::Vector3d d = points[path[hi]] - points[path[lo]];
+    const Eigen::Vector3d d = at[path[hi]] - at[path[lo]];
     return d.norm() > 0.0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
   };
 
-  // Every point of the curve gets a parameter: its backbone vertex's arc length plus its projection.
-  std::vector<std::pair<double, std::size_t>> keyed;
-  keyed.reserve(size_of[root]);
-  std::vector<std::size_t> anchor(n, std::numeric_limits<std::size_t>::max());
-  std::deque<std::size_t> queue;
-  for (std::size_t i = 0; i < m; ++i) {
-    anchor[path[i]] = i;
-    queue.push_back(path[i]);
-  }
-  while (!queue.empty()) {  // branches inherit the backbone vertex they hang from
-    const std::size_t v = queue.front();
-    queue.pop_front();
-    for (const auto& [w, len] : adj[v])
-      if (anchor[w] == std::numeric_limits<std::size_t>::max()) {
-        anchor[w] = anchor[v];
-        queue.push_back(w);
-      }
-  }
-  for (std::size_t v = 0; v < n; ++v) {
-    if (anchor[v] == std::numeric_limits<std::size_t>::max()) continue;
+  // Every point of the curve gets a parameter: its backbone vertex's arc length plus its projection;
+  // sorted by (parameter, caller's index).
+  struct Keyed {
+    double key;
+    std::size_t index;
+    Id v;
+  };
+  std::vector<Keyed> keyed(queue.size());
+  parallelFor(queue.size(), 0, [&](std::size_t q) {
+    const Id v = queue[q];
     const std::size_t i = anchor[v];
-    const double offset = on_path[v] == i ? 0.0 : (points[v] - points[path[i]]).dot(direction(i));
-    keyed.push_back({s[i] + offset, v});
-  }
-  std::sort(keyed.begin(), keyed.end());
+    const double offset = on_path[v] ? 0.0 : (at[v] - at[path[i]]).dot(direction(i));
+    keyed[q] = {s[i] + offset, r.perm[v], v};
+  });
+  parallelSort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) {
+    return x.key < y.key || (x.key == y.key && x.index < y.index);
+  });
   CurveOrder& order = result.order;
-  for (const auto& [key, v] : keyed) {
-    order.order.push_back(v);
-    result.parameter.push_back(key);
+  std::vector<Id> vertex(keyed.size());  // the ordered points' vertex ids
+  order.order.resize(keyed.size());
+  result.parameter.resize(keyed.size());
+  for (std::size_t q = 0; q < keyed.size(); ++q) {
+    order.order[q] = keyed[q].index;
+    result.parameter[q] = keyed[q].key;
+    vertex[q] = keyed[q].v;
   }
+  std::vector<Keyed>().swap(keyed);
 
   // Steps, closure.
   const std::size_t k = order.order.size();
-  std::vector<double> steps;
-  for (std::size_t j = 0; j + 1 < k; ++j) steps.push_back((points[order.order[j + 1]] - points[order.order[j]]).norm());
+  std::vector<double> steps(k - 1);
+  parallelFor(k - 1, 0, [&](std::size_t j) { steps[j] = (at[vertex[j + 1]] - at[vertex[j]]).norm(); });
   order.median_step = median(steps);
   const double closing = (points[order.order.back()] - points[order.order.front()]).norm();
   order.largest_gap = std::max(closing, steps.empty() ? 0.0 : *std::max_element(steps.begin(), steps.end()));
@@ -242,20 +354,20 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   // Orientation and start.
   auto& o = order.order;
   if (config.axis) {
+    std::vector<double> angle(k);
+    parallelFor(k, 0, [&](std::size_t j) { angle[j] = angleAbout(*config.axis, at[vertex[j]]); });
     double turn = 0.0;  // net angle travelled about the axis
     for (std::size_t j = 0; j + 1 < k; ++j) {
-      double d = angleAbout(*config.axis, points[o[j + 1]]) - angleAbout(*config.axis, points[o[j]]);
+      double d = angle[j + 1] - angle[j];
       if (d > M_PI) d -= 2 * M_PI;
       if (d < -M_PI) d += 2 * M_PI;
       turn += d;
     }
-    if (turn < 0.0) reverseOrder(result);
-    if (order.closed) {
-      const auto start = std::min_element(o.begin(), o.end(), [&](std::size_t a, std::size_t b) {
-        return angleAbout(*config.axis, points[a]) < angleAbout(*config.axis, points[b]);
-      });
-      std::rotate(o.begin(), start, o.end());
+    if (turn < 0.0) {
+      reverseOrder(result);
+      std::reverse(angle.begin(), angle.end());
     }
+    if (order.closed) std::rotate(o.begin(), o.begin() + (std::min_element(angle.begin(), angle.end()) - angle.begin()), o.end());
   } else if (order.closed) {
     std::rotate(o.begin(), std::min_element(o.begin(), o.end()), o.end());
     if (k > 2 && o.back() < o[1]) std::reverse(o.begin() + 1, o.end());
