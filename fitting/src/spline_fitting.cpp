@@ -1,6 +1,7 @@
 #include "spacecurve/fitting/spline_fitting.h"
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <Eigen/SparseCholesky>
@@ -71,70 +72,108 @@ curves::CubicSpline3 fromSecondDerivatives(const Points3& values, std::vector<do
   return curves::CubicSpline3(std::move(knots), std::move(coefficients), closed);
 }
 
-// Solves the symmetric positive definite pentadiagonal system (d0 main, d1 first, d2 second off-diagonal)
-// by banded Cholesky, for three right-hand sides at once.
-Vectors solvePentadiagonal(std::vector<double> d0, std::vector<double> d1, std::vector<double> d2, Vectors rhs) {
-  const std::size_t m = d0.size();
-  // L with unit diagonal: A = L D L^T; l1[i] = L(i+1, i), l2[i] = L(i+2, i).
-  std::vector<double> diag(m), l1(m, 0.0), l2(m, 0.0);
-  for (std::size_t i = 0; i < m; ++i) {
-    double dii = d0[i];
-    if (i >= 1) dii -= l1[i - 1] * l1[i - 1] * diag[i - 1];
-    if (i >= 2) dii -= l2[i - 2] * l2[i - 2] * diag[i - 2];
-    diag[i] = dii;
-    if (i + 1 < m) {
-      double a = d1[i];
-      if (i >= 1) a -= l2[i - 1] * l1[i - 1] * diag[i - 1];
-      l1[i] = a / dii;
-    }
-    if (i + 2 < m) l2[i] = d2[i] / dii;
-  }
-  for (std::size_t i = 0; i < m; ++i) {  // forward: L z = rhs
-    if (i >= 1) rhs[i] -= l1[i - 1] * rhs[i - 1];
-    if (i >= 2) rhs[i] -= l2[i - 2] * rhs[i - 2];
-  }
-  for (std::size_t i = 0; i < m; ++i) rhs[i] /= diag[i];
-  for (std::size_t i = m; i-- > 0;) {  // backward: L^T x = z
-    if (i + 1 < m) rhs[i] -= l1[i] * rhs[i + 1];
-    if (i + 2 < m) rhs[i] -= l2[i] * rhs[i + 2];
-  }
-  return rhs;
-}
-
-// Reinsch's smoothing spline for one lambda: values f and interior second derivatives gamma.
+// Reinsch's smoothing spline for one lambda: values f and second derivatives gamma at the knots.
 struct Smoothed {
   Points3 values;
   Vectors second;
   double deviation = 0.0;
 };
 
-Smoothed smoothFor(const Points3& y, const std::vector<double>& h, double lambda) {
-  const std::size_t n = y.size(), m = n - 2;
-  // Q (n x m): column j (interior knot j + 1) has 1/h_j, -1/h_j - 1/h_{j+1}, 1/h_{j+1} at rows j, j+1, j+2.
-  const auto qa = [&](std::size_t j) { return 1.0 / h[j]; };
-  const auto qb = [&](std::size_t j) { return -1.0 / h[j] - 1.0 / h[j + 1]; };
-  const auto qc = [&](std::size_t j) { return 1.0 / h[j + 1]; };
-  std::vector<double> d0(m), d1(m, 0.0), d2(m, 0.0);
-  Vectors rhs(m);
-  for (std::size_t j = 0; j < m; ++j) {
-    d0[j] = (h[j] + h[j + 1]) / 3.0 + lambda * (qa(j) * qa(j) + qb(j) * qb(j) + qc(j) * qc(j));
-    if (j + 1 < m) d1[j] = h[j + 1] / 6.0 + lambda * (qb(j) * qa(j + 1) + qc(j) * qb(j + 1));
-    if (j + 2 < m) d2[j] = lambda * qc(j) * qa(j + 2);
-    rhs[j] = qa(j) * y[j] + qb(j) * y[j + 1] + qc(j) * y[j + 2];
+// Reinsch (1967), open ends: minimising sum |y_i - f_i|^2 + lambda * integral |f''|^2 gives
+// (R + lambda Q^T Q) gamma = Q^T y for the interior second derivatives gamma, f = y - lambda Q gamma,
+// where Q (n x m, m = n - 2) has 1/h_j, -1/h_j - 1/h_{j+1}, 1/h_{j+1} at rows j, j+1, j+2 of column j
+// and R is tridiagonal ((h_j + h_{j+1}) / 3 on the diagonal, h_{j+1} / 6 beside it). The matrix is
+// symmetric positive definite and pentadiagonal: one banded L D L^T sweep down, one back up, in which the
+// deviation max_i |f_i - y_i| is taken as well; no matrix is stored. What does not depend on lambda
+// (1/h, Q^T y) is computed once for the whole search over lambda.
+class OpenReinsch {
+ public:
+  OpenReinsch(const Points3& y, const std::vector<double>& h) : y_(y), h_(h), inv_(h.size()) {
+    const std::size_t m = y.size() - 2;
+    for (std::size_t i = 0; i < h.size(); ++i) inv_[i] = 1.0 / h[i];
+    rhs_.resize(m);
+    for (std::size_t j = 0; j < m; ++j) rhs_[j] = qa(j) * y[j] + qb(j) * y[j + 1] + qc(j) * y[j + 2];
+    l1_.assign(m, 0.0);
+    l2_.assign(m, 0.0);
+    w_.resize(m);
+    gamma_.resize(m);
   }
-  const Vectors gamma = solvePentadiagonal(d0, d1, d2, rhs);
-  Smoothed out;
-  out.values = y;
-  for (std::size_t j = 0; j < m; ++j) {  // f = y - lambda Q gamma
-    out.values[j] -= lambda * qa(j) * gamma[j];
-    out.values[j + 1] -= lambda * qb(j) * gamma[j];
-    out.values[j + 2] -= lambda * qc(j) * gamma[j];
+
+  /// Solves for `lambda` (the solution becomes the current one) and returns max_i |f_i - y_i|.
+  double deviation(double lambda) {
+    const std::size_t m = rhs_.size();
+    double diag_1 = 0.0, diag_2 = 0.0;  // D at i - 1, i - 2
+    Eigen::Vector3d z_1 = Eigen::Vector3d::Zero(), z_2 = Eigen::Vector3d::Zero();  // L z = Q^T y at i - 1, i - 2
+    for (std::size_t i = 0; i < m; ++i) {  // factorisation and forward substitution together
+      double dii = (h_[i] + h_[i + 1]) / 3.0 + lambda * (qa(i) * qa(i) + qb(i) * qb(i) + qc(i) * qc(i));
+      if (i >= 1) dii -= l1_[i - 1] * l1_[i - 1] * diag_1;
+      if (i >= 2) dii -= l2_[i - 2] * l2_[i - 2] * diag_2;
+      if (i + 1 < m) {
+        double a = h_[i + 1] / 6.0 + lambda * (qb(i) * qa(i + 1) + qc(i) * qb(i + 1));
+        if (i >= 1) a -= l2_[i - 1] * l1_[i - 1] * diag_1;
+        l1_[i] = a / dii;
+      }
+      if (i + 2 < m) l2_[i] = lambda * qc(i) * qa(i + 2) / dii;
+      Eigen::Vector3d z = rhs_[i];
+      if (i >= 1) z -= l1_[i - 1] * z_1;
+      if (i >= 2) z -= l2_[i - 2] * z_2;
+      w_[i] = z;
+      w_[i] /= dii;
+      z_2 = z_1;
+      z_1 = z;
+      diag_2 = diag_1;
+      diag_1 = dii;
+    }
+    double worst = 0.0;
+    for (std::size_t i = m; i-- > 0;) {  // back substitution: L^T gamma = D^-1 z; f complete at i + 2
+      Eigen::Vector3d x = w_[i];
+      if (i + 1 < m) x -= l1_[i] * gamma_[i + 1];
+      if (i + 2 < m) x -= l2_[i] * gamma_[i + 2];
+      gamma_[i] = x;
+      worst = std::max(worst, (value(lambda, gamma_, i + 2) - y_[i + 2]).norm());
+    }
+    for (std::size_t i = 0; i < 2; ++i) worst = std::max(worst, (value(lambda, gamma_, i) - y_[i]).norm());
+    return worst;
   }
-  out.second.assign(n, Eigen::Vector3d::Zero());
-  for (std::size_t j = 0; j < m; ++j) out.second[j + 1] = gamma[j];
-  for (std::size_t i = 0; i < n; ++i) out.deviation = std::max(out.deviation, (out.values[i] - y[i]).norm());
-  return out;
-}
+
+  /// Keeps the current solution as the best one.
+  void keep(double lambda) {
+    best_.swap(gamma_);
+    gamma_.resize(best_.size());
+    best_lambda_ = lambda;
+  }
+
+  /// The values and second derivatives of the kept solution.
+  Smoothed kept() const {
+    const std::size_t n = y_.size();
+    Smoothed out;
+    out.values.resize(n);
+    for (std::size_t i = 0; i < n; ++i) out.values[i] = value(best_lambda_, best_, i);
+    out.second.assign(n, Eigen::Vector3d::Zero());
+    for (std::size_t j = 0; j < best_.size(); ++j) out.second[j + 1] = best_[j];
+    return out;
+  }
+
+ private:
+  double qa(std::size_t j) const { return inv_[j]; }
+  double qb(std::size_t j) const { return -inv_[j] - inv_[j + 1]; }
+  double qc(std::size_t j) const { return inv_[j + 1]; }
+  // f_i = y_i - lambda (Q gamma)_i, the terms of columns i - 2, i - 1, i in that order.
+  Eigen::Vector3d value(double lambda, const Vectors& gamma, std::size_t i) const {
+    const std::size_t m = gamma.size();
+    Eigen::Vector3d f = y_[i];
+    if (i >= 2 && i - 2 < m) f -= lambda * qc(i - 2) * gamma[i - 2];
+    if (i >= 1 && i - 1 < m) f -= lambda * qb(i - 1) * gamma[i - 1];
+    if (i < m) f -= lambda * qa(i) * gamma[i];
+    return f;
+  }
+
+  const Points3& y_;
+  const std::vector<double>& h_;
+  std::vector<double> inv_, l1_, l2_;
+  Vectors rhs_, w_, gamma_, best_;
+  double best_lambda_ = 0.0;
+};
 
 // The periodic version: n knots, n segments, every index cyclic; solved by sparse LDL^T.
 Smoothed smoothClosedFor(const Points3& y, const std::vector<double>& h, double lambda) {
@@ -167,6 +206,54 @@ Smoothed smoothClosedFor(const Points3& y, const std::vector<double>& h, double 
     out.deviation = std::max(out.deviation, (f.row(i) - values.row(i)).norm());
   }
   return out;
+}
+
+// The closed system as a solver for largestFeasible.
+class ClosedReinsch {
+ public:
+  ClosedReinsch(const Points3& y, const std::vector<double>& h) : y_(y), h_(h) {}
+  double deviation(double lambda) {
+    current_ = smoothClosedFor(y_, h_, lambda);
+    return current_.deviation;
+  }
+  void keep(double) { best_ = std::move(current_); }
+  Smoothed kept() const { return best_; }
+
+ private:
+  const Points3& y_;
+  const std::vector<double>& h_;
+  Smoothed current_, best_;
+};
+
+// The solution for the largest lambda whose deviation stays within `tolerance`; none when even the
+// smallest lambda tried deviates more. The deviation grows with lambda (0 at lambda = 0, interpolation):
+// find a feasible and an infeasible lambda by decades, then bisect in log to 1 %.
+template <class Solver>
+std::optional<Smoothed> largestFeasible(Solver& solver, double tolerance, double mean_h) {
+  double feasible = 0.0, infeasible = 1e-6 * mean_h * mean_h * mean_h;
+  bool found = false;
+  for (int k = 0; k < 60; ++k) {
+    if (solver.deviation(infeasible) > tolerance) {
+      if (found) break;
+      infeasible /= 1e3;  // too smooth already: look lower
+      continue;
+    }
+    feasible = infeasible;
+    solver.keep(feasible);
+    found = true;
+    infeasible *= 10.0;
+  }
+  if (!found) return std::nullopt;
+  for (int k = 0; k < 40 && infeasible / feasible > 1.01; ++k) {
+    const double mid = std::sqrt(feasible * infeasible);
+    if (solver.deviation(mid) <= tolerance) {
+      feasible = mid;
+      solver.keep(mid);
+    } else {
+      infeasible = mid;
+    }
+  }
+  return solver.kept();
 }
 
 std::vector<double> movingAverageChord(const Points3& points) {
@@ -204,37 +291,17 @@ curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance, co
   for (std::size_t i = 1; i < t.size(); ++i) t[i] = std::max(t[i], t[i - 1] + 1e-9 * span);  // strictly increasing
   std::vector<double> h(t.size() - 1);
   for (std::size_t i = 0; i + 1 < t.size(); ++i) h[i] = t[i + 1] - t[i];
-  const auto smooth = [&](double lambda) { return closed ? smoothClosedFor(points, h, lambda) : smoothFor(points, h, lambda); };
-  // Largest lambda whose deviation stays within the tolerance. The deviation grows with lambda (0 at
-  // lambda = 0, interpolation): find a feasible and an infeasible lambda by decades, then bisect in log.
   const double mean_h = span / static_cast<double>(n - 1);
-  double feasible = 0.0, infeasible = 1e-6 * mean_h * mean_h * mean_h;
-  Smoothed best;
-  bool found = false;
-  for (int k = 0; k < 60; ++k) {
-    Smoothed s = smooth(infeasible);
-    if (s.deviation > tolerance) {
-      if (found) break;
-      infeasible /= 1e3;  // too smooth already: look lower
-      continue;
-    }
-    feasible = infeasible;
-    best = std::move(s);
-    found = true;
-    infeasible *= 10.0;
+  std::optional<Smoothed> best;
+  if (closed) {
+    ClosedReinsch solver(points, h);
+    best = largestFeasible(solver, tolerance, mean_h);
+  } else {
+    OpenReinsch solver(points, h);
+    best = largestFeasible(solver, tolerance, mean_h);
   }
-  if (!found) return interpolateSpline(points, {Parameterization::kChordLength, closed});
-  for (int k = 0; k < 40 && infeasible / feasible > 1.01; ++k) {
-    const double mid = std::sqrt(feasible * infeasible);
-    Smoothed s = smooth(mid);
-    if (s.deviation <= tolerance) {
-      feasible = mid;
-      best = std::move(s);
-    } else {
-      infeasible = mid;
-    }
-  }
-  return fromSecondDerivatives(best.values, std::move(t), best.second, closed);
+  if (!best) return interpolateSpline(points, {Parameterization::kChordLength, closed});
+  return fromSecondDerivatives(best->values, std::move(t), best->second, closed);
 }
 
 Parameterization parseParameterization(const std::string& name) {
