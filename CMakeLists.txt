@@ -85,6 +85,7 @@ add_library(spacecurve
   curves/src/angle_ordering.cpp
   curves/src/curve_sampler.cpp
   curves/src/curve_ordering.cpp
+  curves/src/morton_knn.cpp
   curves/src/curves_instantiate.cpp
   poses/src/normal_source.cpp
   poses/src/tangent.cpp

@@ -39,6 +39,7 @@ spacecurve_test(test_curves
   curves/test_spline_fitting.cpp
   curves/test_angle_ordering.cpp
   curves/test_curve_ordering.cpp
+  curves/test_morton_knn.cpp
   curves/test_curve_sampler.cpp)
 spacecurve_test(test_poses
   poses/test_normal_source.cpp

@@ -11,9 +11,9 @@
 #include <Eigen/Geometry>
 
 #include "spacecurve/common/error.h"
-#include "spacecurve/common/kd_tree.h"
 #include "spacecurve/common/parallel.h"
 #include "spacecurve/common/statistics.h"
+#include "spacecurve/curves/morton_knn.h"
 #include "spacecurve/curves/radix_sort.h"
 
 namespace spacecurve::curves {
@@ -92,16 +92,22 @@ struct Renumbered {
 // unique and the same for any thread count.
 std::vector<Edge> spanningForest(const Renumbered& r, int k) {
   const std::size_t n = r.points.size(), per = static_cast<std::size_t>(k);
-  const KdTree3 tree(r.points);
+  const MortonKnn knn(r.points);
   // The queries in parallel, each vertex's neighbours in its own k slots (unused ones marked).
   std::vector<Id> other(n * per, kNone);
   std::vector<double> length(n * per, 0.0);
-  parallelFor(n, 0, [&](std::size_t v) {
-    std::size_t used = 0;
-    for (const auto& nb : tree.nearest(r.points[v], per + 1)) {
-      if (nb.index == v || used == per) continue;
-      other[v * per + used] = static_cast<Id>(nb.index);
-      length[v * per + used++] = nb.distance;
+  constexpr std::size_t kBlock = 4096;
+  parallelFor((n + kBlock - 1) / kBlock, 0, [&](std::size_t block) {
+    std::vector<Id> index(per + 1);
+    std::vector<double> squared(per + 1);
+    for (std::size_t v = block * kBlock; v < std::min(n, (block + 1) * kBlock); ++v) {
+      const std::size_t found = knn.nearest(static_cast<Id>(v), per + 1, index.data(), squared.data());
+      std::size_t used = 0;
+      for (std::size_t q = 0; q < found; ++q) {
+        if (index[q] == v || used == per) continue;
+        other[v * per + used] = index[q];
+        length[v * per + used++] = std::sqrt(squared[q]);
+      }
     }
   });
   // Each undirected edge once: from its smaller vertex, or from the larger one when the smaller one's
