@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/parallel.h"
 
 namespace spacecurve::curves {
 
@@ -64,7 +65,7 @@ void checkPoseCount(const std::vector<int>& parts) {
 std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfig& config) {
   config.validate();
   std::vector<int> parts(spline.segmentCount(), config.subdivisions);
-  for (std::size_t i = 0; i < spline.segmentCount(); ++i) {
+  parallelFor(spline.segmentCount(), 0, [&](std::size_t i) {  // each segment on its own
     const double length = spline.arcLength(i);
     const auto capped = [](double count) { return static_cast<int>(std::min(std::ceil(count), 1e6)); };
     if (config.step > 0.0) parts[i] = std::max(parts[i], capped(length / config.step - 1e-9));
@@ -74,7 +75,7 @@ std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfi
       if (kappa > 0.0) parts[i] = std::max(parts[i], capped(length / std::sqrt(8.0 * config.chord_tolerance / kappa)));
     }
     parts[i] = std::min(parts[i], 1000000);
-  }
+  });
   checkPoseCount(parts);
   if (config.chord_tolerance > 0.0) {
     for (int guard = 0; guard < 20; ++guard) {
@@ -99,26 +100,36 @@ std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfi
 }
 
 std::vector<CurveSample> sampleParts(const CubicSpline3& spline, const std::vector<int>& parts, bool equal_arc_length) {
-  std::vector<CurveSample> samples;
   const std::size_t segments = spline.segmentCount();
-  double before = 0.0;
+  const auto count = [&](std::size_t i) { return static_cast<std::size_t>(std::max(parts[std::min(i, parts.size() - 1)], 0)); };
+  // Segment lengths in parallel; where each segment starts (arc length, first sample) summed in order.
+  std::vector<double> length(segments), before(segments);
+  std::vector<std::size_t> first(segments + 1, 0);
+  parallelFor(segments, 0, [&](std::size_t i) { length[i] = spline.arcLength(i); });
+  double total = 0.0;
   for (std::size_t i = 0; i < segments; ++i) {
-    const int count = parts[std::min(i, parts.size() - 1)];
-    const double length = spline.arcLength(i);
-    for (int j = 0; j < count; ++j) {
-      double u = static_cast<double>(j) / count, s = 0.0;
+    before[i] = total;
+    total += length[i];
+    first[i + 1] = first[i] + count(i);
+  }
+  const bool end_sample = !spline.closed() && segments > 0;
+  std::vector<CurveSample> samples(first[segments] + (end_sample ? 1 : 0));
+  parallelFor(segments, 0, [&](std::size_t i) {
+    const std::size_t parts_here = count(i);
+    for (std::size_t j = 0; j < parts_here; ++j) {
+      const int jj = static_cast<int>(j), n = static_cast<int>(parts_here);
+      double u = static_cast<double>(jj) / n, s = 0.0;
       if (j > 0 && equal_arc_length) {
-        s = length * j / count;
+        s = length[i] * jj / n;
         u = uAtLength(spline, i, s, u);
       } else if (j > 0) {
         s = spline.arcLength(i, u);
       }
-      samples.push_back({i, u, before + s, spline.position(i, u), spline.derivative(i, u)});
+      samples[first[i] + j] = {i, u, before[i] + s, spline.position(i, u), spline.derivative(i, u)};
     }
-    before += length;
-  }
-  if (!spline.closed() && segments > 0)
-    samples.push_back({segments, 0.0, before, spline.position(segments - 1, 1.0), spline.derivative(segments - 1, 1.0)});
+  });
+  if (end_sample)
+    samples.back() = {segments, 0.0, total, spline.position(segments - 1, 1.0), spline.derivative(segments - 1, 1.0)};
   return samples;
 }
 
