@@ -40,6 +40,7 @@ spacecurve_test(test_curves
   curves/test_angle_ordering.cpp
   curves/test_curve_ordering.cpp
   curves/test_morton_knn.cpp
+  curves/test_smoothing_spline.cpp
   curves/test_curve_sampler.cpp)
 spacecurve_test(test_poses
   poses/test_normal_source.cpp

@@ -155,6 +155,28 @@ TEST(CurveOrdering, DenseShuffledSeamIdenticalForOneAndTwoThreadsAndInTrueOrder)
   EXPECT_EQ(far_off, 0u);
 }
 
+TEST(CurveOrdering, DenseShuffledHelixInItsTrueOrderForOneAndTwoThreads) {
+  // 50,000 points of 2.5 turns (radius 30, rise 14 per turn), shuffled: spacing 0.0094, turns 1500
+  // spacings apart; the k-NN hierarchy has 6,250 leaves and the queries run in parallel blocks.
+  Points3 truth;
+  for (int i = 0; i < 50000; ++i) {
+    const double t = 2.5 * 2 * M_PI * i / 49999.0;
+    truth.emplace_back(30 * std::cos(t), 30 * std::sin(t), 14.0 * t / (2 * M_PI));
+  }
+  std::vector<std::size_t> truth_index;
+  const Points3 points = shuffledNoisy(truth, 0.0, 21, truth_index);
+  omp_set_num_threads(1);
+  const CurveOrderingResult one = orderAlongCurve(points);
+  omp_set_num_threads(2);
+  const CurveOrderingResult two = orderAlongCurve(points);
+  EXPECT_EQ(one.order.order, two.order.order);
+  EXPECT_EQ(one.parameter, two.parameter);
+  std::vector<std::size_t> order = asTruth(two, truth_index);
+  if (order.front() != 0) std::reverse(order.begin(), order.end());
+  EXPECT_EQ(order, iota(50000));
+  EXPECT_FALSE(two.order.closed);
+}
+
 TEST(CurveOrdering, RejectsCoincidentAndTooFewPoints) {
   EXPECT_THROW(orderAlongCurve(Points3(5, Eigen::Vector3d(1, 2, 3))), DegenerateError);
   EXPECT_THROW(orderAlongCurve({{1, 2, 3}}), DataError);
