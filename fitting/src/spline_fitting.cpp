@@ -1,5 +1,6 @@
 #include "spacecurve/fitting/spline_fitting.h"
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <Eigen/SparseCore>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/parallel.h"
 
 namespace spacecurve::fitting {
 namespace {
@@ -93,54 +95,37 @@ class OpenReinsch {
     for (std::size_t i = 0; i < h.size(); ++i) inv_[i] = 1.0 / h[i];
     rhs_.resize(m);
     for (std::size_t j = 0; j < m; ++j) rhs_[j] = qa(j) * y[j] + qb(j) * y[j + 1] + qc(j) * y[j + 2];
-    l1_.assign(m, 0.0);
-    l2_.assign(m, 0.0);
-    w_.resize(m);
-    gamma_.resize(m);
   }
 
-  /// Solves for `lambda` (the solution becomes the current one) and returns max_i |f_i - y_i|.
-  double deviation(double lambda) {
-    const std::size_t m = rhs_.size();
-    double diag_1 = 0.0, diag_2 = 0.0;  // D at i - 1, i - 2
-    Eigen::Vector3d z_1 = Eigen::Vector3d::Zero(), z_2 = Eigen::Vector3d::Zero();  // L z = Q^T y at i - 1, i - 2
-    for (std::size_t i = 0; i < m; ++i) {  // factorisation and forward substitution together
-      double dii = (h_[i] + h_[i + 1]) / 3.0 + lambda * (qa(i) * qa(i) + qb(i) * qb(i) + qc(i) * qc(i));
-      if (i >= 1) dii -= l1_[i - 1] * l1_[i - 1] * diag_1;
-      if (i >= 2) dii -= l2_[i - 2] * l2_[i - 2] * diag_2;
-      if (i + 1 < m) {
-        double a = h_[i + 1] / 6.0 + lambda * (qb(i) * qa(i + 1) + qc(i) * qb(i + 1));
-        if (i >= 1) a -= l2_[i - 1] * l1_[i - 1] * diag_1;
-        l1_[i] = a / dii;
+  /// max_i |f_i - y_i| for `lambda`. `next` is the lambda the search will most likely ask for next: with
+  /// two threads it is solved alongside, and the next call finds it done. A solve is the same arithmetic
+  /// on either thread, so the search and its result do not depend on the thread count.
+  double deviation(double lambda, double next) {
+    for (const Trial& t : trials_)
+      if (t.lambda == lambda) return t.deviation;
+    if (resolveThreads(0) > 1) {
+#pragma omp parallel sections num_threads(2)
+      {
+#pragma omp section
+        solve(trials_[0], lambda);
+#pragma omp section
+        solve(trials_[1], next);
       }
-      if (i + 2 < m) l2_[i] = lambda * qc(i) * qa(i + 2) / dii;
-      Eigen::Vector3d z = rhs_[i];
-      if (i >= 1) z -= l1_[i - 1] * z_1;
-      if (i >= 2) z -= l2_[i - 2] * z_2;
-      w_[i] = z;
-      w_[i] /= dii;
-      z_2 = z_1;
-      z_1 = z;
-      diag_2 = diag_1;
-      diag_1 = dii;
+    } else {
+      solve(trials_[0], lambda);
     }
-    double worst = 0.0;
-    for (std::size_t i = m; i-- > 0;) {  // back substitution: L^T gamma = D^-1 z; f complete at i + 2
-      Eigen::Vector3d x = w_[i];
-      if (i + 1 < m) x -= l1_[i] * gamma_[i + 1];
-      if (i + 2 < m) x -= l2_[i] * gamma_[i + 2];
-      gamma_[i] = x;
-      worst = std::max(worst, (value(lambda, gamma_, i + 2) - y_[i + 2]).norm());
-    }
-    for (std::size_t i = 0; i < 2; ++i) worst = std::max(worst, (value(lambda, gamma_, i) - y_[i]).norm());
-    return worst;
+    return trials_[0].deviation;
   }
 
-  /// Keeps the current solution as the best one.
+  /// Keeps the solution for `lambda` (the last one asked for) as the best one.
   void keep(double lambda) {
-    best_.swap(gamma_);
-    gamma_.resize(best_.size());
-    best_lambda_ = lambda;
+    for (Trial& t : trials_)
+      if (t.lambda == lambda) {
+        best_.swap(t.gamma);
+        best_lambda_ = lambda;
+        t.lambda = -1.0;  // its buffer now holds the previous best
+        return;
+      }
   }
 
   /// The values and second derivatives of the kept solution.
@@ -155,6 +140,53 @@ class OpenReinsch {
   }
 
  private:
+  struct Trial {
+    double lambda = -1.0, deviation = 0.0;
+    std::vector<double> l1, l2;  // L(i+1, i), L(i+2, i)
+    Vectors gamma;               // D^-1 z, then (back substitution in place) the solution
+  };
+
+  void solve(Trial& t, double lambda) const {
+    const std::size_t m = rhs_.size();
+    t.l1.resize(m);
+    t.l2.resize(m);
+    t.gamma.resize(m);
+    double diag_1 = 0.0, diag_2 = 0.0;  // D at i - 1, i - 2
+    Eigen::Vector3d z_1 = Eigen::Vector3d::Zero(), z_2 = Eigen::Vector3d::Zero();  // L z = Q^T y at i - 1, i - 2
+    for (std::size_t i = 0; i < m; ++i) {  // factorisation and forward substitution together
+      double dii = (h_[i] + h_[i + 1]) / 3.0 + lambda * (qa(i) * qa(i) + qb(i) * qb(i) + qc(i) * qc(i));
+      if (i >= 1) dii -= t.l1[i - 1] * t.l1[i - 1] * diag_1;
+      if (i >= 2) dii -= t.l2[i - 2] * t.l2[i - 2] * diag_2;
+      if (i + 1 < m) {
+        double a = h_[i + 1] / 6.0 + lambda * (qb(i) * qa(i + 1) + qc(i) * qb(i + 1));
+        if (i >= 1) a -= t.l2[i - 1] * t.l1[i - 1] * diag_1;
+        t.l1[i] = a / dii;
+      }
+      if (i + 2 < m) t.l2[i] = lambda * qc(i) * qa(i + 2) / dii;
+      Eigen::Vector3d z = rhs_[i];
+      if (i >= 1) z -= t.l1[i - 1] * z_1;
+      if (i >= 2) z -= t.l2[i - 2] * z_2;
+      t.gamma[i] = z;
+      t.gamma[i] /= dii;
+      z_2 = z_1;
+      z_1 = z;
+      diag_2 = diag_1;
+      diag_1 = dii;
+    }
+    // Back substitution in place, L^T gamma = D^-1 z; f_{i+2} is complete once gamma_i is known. The
+    // largest squared deviation, then one square root (monotone: the same as the largest deviation).
+    double worst = 0.0;
+    Vectors& g = t.gamma;
+    for (std::size_t i = m; i-- > 0;) {
+      if (i + 1 < m) g[i] -= t.l1[i] * g[i + 1];
+      if (i + 2 < m) g[i] -= t.l2[i] * g[i + 2];
+      worst = std::max(worst, (value(lambda, g, i + 2) - y_[i + 2]).squaredNorm());
+    }
+    for (std::size_t i = 0; i < 2; ++i) worst = std::max(worst, (value(lambda, g, i) - y_[i]).squaredNorm());
+    t.deviation = std::sqrt(worst);
+    t.lambda = lambda;
+  }
+
   double qa(std::size_t j) const { return inv_[j]; }
   double qb(std::size_t j) const { return -inv_[j] - inv_[j + 1]; }
   double qc(std::size_t j) const { return inv_[j + 1]; }
@@ -170,8 +202,9 @@ class OpenReinsch {
 
   const Points3& y_;
   const std::vector<double>& h_;
-  std::vector<double> inv_, l1_, l2_;
-  Vectors rhs_, w_, gamma_, best_;
+  std::vector<double> inv_;
+  Vectors rhs_, best_;
+  std::array<Trial, 2> trials_;  // the last solve and its guess
   double best_lambda_ = 0.0;
 };
 
@@ -212,7 +245,7 @@ Smoothed smoothClosedFor(const Points3& y, const std::vector<double>& h, double 
 class ClosedReinsch {
  public:
   ClosedReinsch(const Points3& y, const std::vector<double>& h) : y_(y), h_(h) {}
-  double deviation(double lambda) {
+  double deviation(double lambda, double /*next*/) {
     current_ = smoothClosedFor(y_, h_, lambda);
     return current_.deviation;
   }
@@ -233,7 +266,7 @@ std::optional<Smoothed> largestFeasible(Solver& solver, double tolerance, double
   double feasible = 0.0, infeasible = 1e-6 * mean_h * mean_h * mean_h;
   bool found = false;
   for (int k = 0; k < 60; ++k) {
-    if (solver.deviation(infeasible) > tolerance) {
+    if (solver.deviation(infeasible, 10.0 * infeasible) > tolerance) {  // guess: feasible, the next decade
       if (found) break;
       infeasible /= 1e3;  // too smooth already: look lower
       continue;
@@ -246,7 +279,7 @@ std::optional<Smoothed> largestFeasible(Solver& solver, double tolerance, double
   if (!found) return std::nullopt;
   for (int k = 0; k < 40 && infeasible / feasible > 1.01; ++k) {
     const double mid = std::sqrt(feasible * infeasible);
-    if (solver.deviation(mid) <= tolerance) {
+    if (solver.deviation(mid, std::sqrt(mid * infeasible)) <= tolerance) {  // guess: feasible, the next midpoint
       feasible = mid;
       solver.keep(mid);
     } else {

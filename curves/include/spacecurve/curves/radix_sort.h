@@ -1,13 +1,15 @@
 #pragma once
 /// \file radix_sort.h
 /// \brief Stable least-significant-digit radix sort by a 64-bit key, and the order-preserving keys of
-/// doubles: the ordering sorts ten million k-NN edges by length with it (a comparison sort took 1 s).
+/// doubles: the ordering sorts millions of k-NN edges by length with it (a comparison sort took 1 s).
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <vector>
+
+#include "spacecurve/common/parallel.h"
 
 namespace spacecurve::curves {
 
@@ -19,37 +21,46 @@ inline std::uint64_t orderedKey(double x) {
   return (bits >> 63) != 0 ? ~bits : bits | (std::uint64_t{1} << 63);
 }
 
-/// \brief Sorts `items` by `key(item)` (a `std::uint64_t`), stably: items of equal keys keep their
-/// order, so the result is unique (and the one of std::stable_sort). 8 passes of 8 bits at most; a
-/// pass in which every key has the same digit is skipped. O(n) time, one scratch copy of `items`.
+/// \brief Sorts `items` by `key(item)` (a `std::uint64_t`, recomputed on every pass: make it cheap),
+/// stably: items of equal keys keep their order, so the result is unique (the one of
+/// std::stable_sort) whatever the thread count. 6 passes of 11 bits at most; a pass in which every
+/// key has the same digit is skipped. The two halves of each pass are counted and scattered on two
+/// threads (OpenMP), the first half's items of a digit before the second's. O(n), one scratch copy.
 template <class T, class Key>
 void radixSortByKey(std::vector<T>& items, Key key) {
+  constexpr int kBits = 11, kPasses = 6;
+  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
   const std::size_t n = items.size();
   if (n < 2) return;
-  std::vector<std::uint64_t> keys(n);
-  for (std::size_t i = 0; i < n; ++i) keys[i] = key(items[i]);
-  std::vector<std::array<std::size_t, 256>> counts(8);
-  for (auto& c : counts) c.fill(0);
-  for (const std::uint64_t k : keys)
-    for (int d = 0; d < 8; ++d) ++counts[static_cast<std::size_t>(d)][(k >> (8 * d)) & 0xff];
+  const std::size_t half = n / 2, begin[2] = {0, half}, end[2] = {half, n};
   std::vector<T> scratch(n);
-  std::vector<std::uint64_t> scratch_keys(n);
-  for (int d = 0; d < 8; ++d) {
-    std::array<std::size_t, 256>& c = counts[static_cast<std::size_t>(d)];
-    if (c[(keys[0] >> (8 * d)) & 0xff] == n) continue;  // one digit for all: nothing moves
-    std::size_t sum = 0;
-    for (std::size_t& v : c) {
-      const std::size_t here = v;
-      v = sum;
-      sum += here;
+  const std::uint64_t first_key = key(items[0]);
+  // Each pass counts the digits of the two halves of the current order, then scatters each half from
+  // its own offsets.
+  for (int p = 0; p < kPasses; ++p) {
+    const int shift = kBits * p;
+    std::array<std::size_t, kBuckets> total{};
+    std::vector<std::array<std::size_t, kBuckets>> local(2);
+#pragma omp parallel for num_threads(2) schedule(static) if (n > 65536 && resolveThreads(0) > 1)
+    for (int c = 0; c < 2; ++c) {
+      local[static_cast<std::size_t>(c)].fill(0);
+      for (std::size_t i = begin[c]; i < end[c]; ++i) ++local[static_cast<std::size_t>(c)][(key(items[i]) >> shift) & (kBuckets - 1)];
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t to = c[(keys[i] >> (8 * d)) & 0xff]++;
-      scratch[to] = items[i];
-      scratch_keys[to] = keys[i];
+    for (std::size_t b = 0; b < kBuckets; ++b) total[b] = local[0][b] + local[1][b];
+    if (total[(first_key >> shift) & (kBuckets - 1)] == n) continue;
+    std::size_t sum = 0;
+    for (std::size_t b = 0; b < kBuckets; ++b) {
+      const std::size_t l = local[0][b];
+      local[0][b] = sum;
+      local[1][b] = sum + l;
+      sum += total[b];
+    }
+#pragma omp parallel for num_threads(2) schedule(static) if (n > 65536 && resolveThreads(0) > 1)
+    for (int c = 0; c < 2; ++c) {
+      auto& to = local[static_cast<std::size_t>(c)];
+      for (std::size_t i = begin[c]; i < end[c]; ++i) scratch[to[(key(items[i]) >> shift) & (kBuckets - 1)]++] = items[i];
     }
     items.swap(scratch);
-    keys.swap(scratch_keys);
   }
 }
 
