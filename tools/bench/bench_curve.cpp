@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -22,6 +23,12 @@
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+// CPU time of the whole process (every thread): less sensitive to a loaded machine than wall time.
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 spacecurve::Points3 laserLine(std::size_t n, double& sigma) {
   std::mt19937 rng(5);
@@ -38,7 +45,7 @@ spacecurve::Points3 laserLine(std::size_t n, double& sigma) {
 }
 
 struct Times {
-  double order = 0, spline = 0, sample = 0, poses = 0, total = 0;
+  double order = 0, spline = 0, sample = 0, poses = 0, total = 0, cpu = 0;
   std::size_t count = 0;
 };
 }  // namespace
@@ -49,14 +56,15 @@ int main(int argc, char** argv) {
   const std::vector<std::size_t>& sizes = args.sizes;
   const int repeat = args.repeat;
   spacecurve::bench::Growth growth;
-  std::printf("| samples | order s | smoothing spline s | sampling s | poses s | total s (median of %d) | poses |\n", repeat);
-  std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| samples | order s | smoothing spline s | sampling s | poses s | total s (median of %d) | CPU s (all threads) | poses |\n", repeat);
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::size_t n : sizes) {
     double sigma = 0.0;
     const spacecurve::Points3 points = laserLine(n, sigma);
     std::vector<Times> runs;
     for (int r = 0; r < repeat; ++r) {
       Times t;
+      const double cpu_start = cpuSeconds();
       const auto start = Clock::now();
       spacecurve::curves::CurveOrderingConfig config;
       config.axis = spacecurve::Axis::z();
@@ -79,12 +87,13 @@ int main(int argc, char** argv) {
                                                           spacecurve::poses::TangentMethod::kAnalytic);
       t.poses = since(mark);
       t.total = since(start);
+      t.cpu = cpuSeconds() - cpu_start;
       t.count = poses.poses.size();
       runs.push_back(t);
     }
     std::sort(runs.begin(), runs.end(), [](const Times& a, const Times& b) { return a.total < b.total; });
     const Times& m = runs[runs.size() / 2];
-    std::printf("| %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %zu |\n", n, m.order, m.spline, m.sample, m.poses, m.total, m.count);
+    std::printf("| %zu | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %zu |\n", n, m.order, m.spline, m.sample, m.poses, m.total, m.cpu, m.count);
     std::fflush(stdout);
     growth.add("ordering", static_cast<double>(n), m.order);
     growth.add("ordering + spline + sampling + poses", static_cast<double>(n), m.total);
