@@ -1,7 +1,7 @@
 #pragma once
 /// \file curve_ordering.h
 /// \brief Ordering unordered points along the curve they sample: helices, seams that double back, open
-/// curves, uneven spacing, noise; near-linear (k-d tree, minimum spanning tree).
+/// curves, uneven spacing, noise; near-linear (exact k-NN on Morton-ordered points, minimum spanning tree).
 
 #include <cstddef>
 #include <optional>
