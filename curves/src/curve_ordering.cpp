@@ -31,36 +31,6 @@ struct Edge {
   Id a, b;  // vertex ids
 };
 
-// Indices of `points` sorted by the Morton code of their cell in a 2^21 grid over the bounding box.
-std::vector<std::size_t> mortonOrder(const Points3& points) {
-  Eigen::Vector3d lo = points.front(), hi = points.front();
-  for (const auto& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const double scale = 2097151.0 / std::max((hi - lo).maxCoeff(), 1e-300);
-  const auto spread = [](std::uint64_t v) {  // 21 bits -> every third of 63
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffull;
-    v = (v | v << 16) & 0x1f0000ff0000ffull;
-    v = (v | v << 8) & 0x100f00f00f00f00full;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
-    v = (v | v << 2) & 0x1249249249249249ull;
-    return v;
-  };
-  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(points.size());
-  parallelFor(points.size(), 0, [&](std::size_t i) {
-    const Eigen::Vector3d c = (points[i] - lo) * scale;
-    keyed[i] = {spread(static_cast<std::uint64_t>(c.x())) | spread(static_cast<std::uint64_t>(c.y())) << 1 |
-                    spread(static_cast<std::uint64_t>(c.z())) << 2,
-                i};
-  });
-  radixSortByKey(keyed, [](const auto& k) { return k.first; });  // stable: equal codes by index
-  std::vector<std::size_t> order(points.size());
-  for (std::size_t j = 0; j < order.size(); ++j) order[j] = keyed[j].second;
-  return order;
-}
-
 // Union-find over vertex ids with path halving (the forest, not the roots, is what the callers use).
 class UnionFind {
  public:

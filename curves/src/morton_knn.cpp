@@ -1,14 +1,71 @@
 #include "spacecurve/curves/morton_knn.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "spacecurve/common/parallel.h"
+#include "spacecurve/curves/radix_sort.h"
 
 namespace spacecurve::curves {
+namespace {
+
+constexpr double kCells = 2097151.0;  // 2^21 - 1
+
+std::uint64_t spread(std::uint64_t v) {  // 21 bits -> every third of 63
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffull;
+  v = (v | v << 16) & 0x1f0000ff0000ffull;
+  v = (v | v << 8) & 0x100f00f00f00f00full;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+
+std::uint64_t interleave(std::uint64_t x, std::uint64_t y, std::uint64_t z) { return spread(x) | spread(y) << 1 | spread(z) << 2; }
+
+// The grid: its corner and cells per unit.
+std::pair<Eigen::Vector3d, double> grid(const Points3& points) {
+  Eigen::Vector3d lo = points.front(), hi = points.front();
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return {lo, kCells / std::max((hi - lo).maxCoeff(), 1e-300)};
+}
+
+}  // namespace
+
+std::vector<std::uint64_t> mortonCodes(const Points3& points) {
+  std::vector<std::uint64_t> codes(points.size());
+  if (points.empty()) return codes;
+  const auto [lo, scale] = grid(points);
+  parallelFor(points.size(), 0, [&, lo = lo, scale = scale](std::size_t i) {
+    const Eigen::Vector3d c = (points[i] - lo) * scale;
+    codes[i] = interleave(static_cast<std::uint64_t>(c.x()), static_cast<std::uint64_t>(c.y()), static_cast<std::uint64_t>(c.z()));
+  });
+  return codes;
+}
+
+std::vector<std::size_t> mortonOrder(const Points3& points) {
+  const std::vector<std::uint64_t> codes = mortonCodes(points);
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(points.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i) keyed[i] = {codes[i], i};
+  radixSortByKey(keyed, [](const auto& k) { return k.first; });  // stable: equal codes by index
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = keyed[j].second;
+  return order;
+}
 
 MortonKnn::MortonKnn(const Points3& points) : points_(points) {
   const std::size_t n = points.size();
+  if (n > 0) {
+    std::tie(lo_, scale_) = grid(points);
+    codes_ = mortonCodes(points);
+    if (!std::isfinite(scale_) || !std::is_sorted(codes_.begin(), codes_.end())) codes_.clear();
+  }
   std::vector<Box> leaves((n + kLeaf - 1) / kLeaf);
   parallelFor(leaves.size(), 0, [&](std::size_t i) {
     Box& b = leaves[i];
@@ -91,6 +148,26 @@ void MortonKnn::descend(std::size_t level, std::size_t node, const Eigen::Vector
     descend(level - 1, second, q, k, index, squared, found, skip);
 }
 
+// The Morton codes of the octree cell that holds the ball of sqrt(squared_radius) about q (widened by 2
+// grid cells against rounding): every point in the ball has its code in [cell_first, cell_last].
+void MortonKnn::ballCell(const Eigen::Vector3d& q, double squared_radius, std::uint64_t& cell_first, std::uint64_t& cell_last) const {
+  const double r = std::sqrt(squared_radius);
+  std::uint64_t corner[2][3];
+  for (int d = 0; d < 3; ++d) {
+    const double a = std::floor((q[d] - r - lo_[d]) * scale_) - 2.0, b = std::floor((q[d] + r - lo_[d]) * scale_) + 2.0;
+    corner[0][d] = static_cast<std::uint64_t>(std::clamp(a, 0.0, kCells));
+    corner[1][d] = static_cast<std::uint64_t>(std::clamp(b, 0.0, kCells));
+  }
+  const std::uint64_t low = interleave(corner[0][0], corner[0][1], corner[0][2]);
+  const std::uint64_t high = interleave(corner[1][0], corner[1][1], corner[1][2]);
+  const std::uint64_t differ = low ^ high;
+  int bits = 0;  // the low bits in which the cell's codes vary: whole levels of 3
+  while (bits < 63 && (differ >> bits) != 0) bits += 3;
+  const std::uint64_t mask = bits >= 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
+  cell_first = low & ~mask;
+  cell_last = low | mask;
+}
+
 std::size_t MortonKnn::nearest(std::uint32_t v, std::size_t k, std::uint32_t* index, double* squared) const {
   k = std::min(k, points_.size());
   if (k == 0) return 0;
@@ -103,6 +180,8 @@ std::size_t MortonKnn::nearest(std::uint32_t v, std::size_t k, std::uint32_t* in
   const std::size_t other = (leaf & 1) ? leaf + 1 : leaf - 1;  // not the sibling (leaf ^ 1)
   const bool scanned = other < levels_[0].size();  // leaf - 1 of leaf 0 wraps: out of range
   if (scanned) scanLeaf(other, q, k, index, squared, found);
+  double cell_radius = -1.0;
+  std::uint64_t cell_first = 0, cell_last = 0;
   // Every other leaf is under exactly one sibling of the path from this leaf to the root.
   for (std::size_t level = 0; level + 1 < levels_.size(); ++level) {
     const std::size_t sibling = (leaf >> level) ^ 1;
@@ -110,6 +189,16 @@ std::size_t MortonKnn::nearest(std::uint32_t v, std::size_t k, std::uint32_t* in
     const double bound = boxDistance(levels_[level][sibling], q);
     if (found < k || !(bound > squared[k - 1]))
       descend(level, sibling, q, k, index, squared, found, scanned ? other : levels_[0].size());
+    // Searched so far: the ancestor one level up. Nothing outside it can be nearer: done.
+    const std::size_t first = ((leaf >> (level + 1)) << (level + 1)) * kLeaf;
+    const std::size_t last = std::min(points_.size(), (((leaf >> (level + 1)) + 1) << (level + 1)) * kLeaf) - 1;
+    if (found < k || codes_.empty()) continue;
+    if (squared[k - 1] != cell_radius) {  // the ball shrank: its cell again
+      cell_radius = squared[k - 1];
+      ballCell(q, cell_radius, cell_first, cell_last);
+    }
+    // Every point of the cell, a run of Morton codes, lies in [first, last]: so does every nearer point.
+    if ((first == 0 || codes_[first - 1] < cell_first) && (last + 1 == codes_.size() || codes_[last + 1] > cell_last)) break;
   }
   return found;
 }

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <random>
@@ -41,6 +42,13 @@ void expectExact(const Points3& points, std::size_t k) {
   }
 }
 
+// In Morton order the queries stop climbing early (the octree cell around the ball searched): still exact.
+Points3 inMortonOrder(const Points3& points) {
+  Points3 sorted;
+  for (const std::size_t i : mortonOrder(points)) sorted.push_back(points[i]);
+  return sorted;
+}
+
 TEST(MortonKnn, RandomCloudInAnyOrderMatchesBruteForce) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-5.0, 5.0);
@@ -61,6 +69,24 @@ TEST(MortonKnn, LatticeTiesAndRepeatedPointsGoToTheSmallerIndex) {
       }
   expectExact(points, 11);
   expectExact(points, 27);
+  expectExact(inMortonOrder(points), 11);
+}
+
+TEST(MortonKnn, MortonOrderedCloudAndCurveMatchBruteForce) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  Points3 cloud, curve;
+  for (int i = 0; i < 1500; ++i) cloud.emplace_back(u(rng), u(rng), u(rng));
+  for (int i = 0; i < 3000; ++i) {  // a noisy helix: neighbours across octree cell boundaries
+    const double t = 0.004 * i;
+    curve.push_back(Eigen::Vector3d(5 * std::cos(t), 5 * std::sin(t), 0.5 * t) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+  }
+  const std::vector<std::uint64_t> codes = mortonCodes(inMortonOrder(curve));
+  EXPECT_TRUE(std::is_sorted(codes.begin(), codes.end()));
+  expectExact(inMortonOrder(cloud), 11);
+  expectExact(inMortonOrder(curve), 11);
+  expectExact(inMortonOrder(curve), 3);
 }
 
 TEST(MortonKnn, FewerPointsThanAsked) {
