@@ -26,6 +26,10 @@ namespace {
 using Id = std::uint32_t;
 constexpr Id kNone = std::numeric_limits<Id>::max();
 
+// Below this many items a parallel region costs more than it saves (on a loaded machine, much more):
+// one thread. The results are the same either way.
+int threadsFor(std::size_t n) { return n >= 32768 ? 0 : 1; }
+
 struct Edge {
   double length;
   Id a, b;  // vertex ids
@@ -67,7 +71,7 @@ std::vector<Edge> spanningForest(const Renumbered& r, int k) {
   std::vector<Id> other(n * per, kNone);
   std::vector<double> length(n * per, 0.0);
   constexpr std::size_t kBlock = 4096;
-  parallelFor((n + kBlock - 1) / kBlock, 0, [&](std::size_t block) {
+  parallelFor((n + kBlock - 1) / kBlock, threadsFor(n), [&](std::size_t block) {
     std::vector<Id> index(per + 1);
     std::vector<double> squared(per + 1);
     for (std::size_t v = block * kBlock; v < std::min(n, (block + 1) * kBlock); ++v) {
@@ -89,7 +93,7 @@ std::vector<Edge> spanningForest(const Renumbered& r, int k) {
     return false;
   };
   std::vector<char> keep(n * per, 0);
-  parallelFor(n, 0, [&](std::size_t v) {
+  parallelFor(n, threadsFor(n), [&](std::size_t v) {
     for (std::size_t s = v * per; s < (v + 1) * per; ++s) {
       const Id w = other[s];
       keep[s] = w != kNone && (w > v || !lists(w, static_cast<Id>(v)));
@@ -195,7 +199,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   Renumbered r;
   r.perm = mortonOrder(points);
   r.points.resize(n);
-  parallelFor(n, 0, [&](std::size_t v) { r.points[v] = points[r.perm[v]]; });
+  parallelFor(n, threadsFor(n), [&](std::size_t v) { r.points[v] = points[r.perm[v]]; });
   const Points3& at = r.points;  // by vertex id
   const std::vector<Edge> forest = spanningForest(r, config.neighbours);
   std::vector<double> lengths;  // repeated points give zero-length edges: they do not set the spacing
@@ -291,7 +295,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
     Id v;
   };
   std::vector<Keyed> keyed(queue.size());
-  parallelFor(queue.size(), 0, [&](std::size_t q) {
+  parallelFor(queue.size(), threadsFor(n), [&](std::size_t q) {
     const Id v = queue[q];
     const std::size_t i = anchor[v];
     const double offset = on_path[v] ? 0.0 : (at[v] - at[path[i]]).dot(direction(i));
@@ -299,7 +303,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   });
   parallelSort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) {
     return x.key < y.key || (x.key == y.key && x.index < y.index);
-  });
+  }, threadsFor(n));
   CurveOrder& order = result.order;
   std::vector<Id> vertex(keyed.size());  // the ordered points' vertex ids
   order.order.resize(keyed.size());
@@ -314,7 +318,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   // Steps, closure.
   const std::size_t k = order.order.size();
   std::vector<double> steps(k - 1);
-  parallelFor(k - 1, 0, [&](std::size_t j) { steps[j] = (at[vertex[j + 1]] - at[vertex[j]]).norm(); });
+  parallelFor(k - 1, threadsFor(k), [&](std::size_t j) { steps[j] = (at[vertex[j + 1]] - at[vertex[j]]).norm(); });
   order.median_step = median(steps);
   const double closing = (points[order.order.back()] - points[order.order.front()]).norm();
   order.largest_gap = std::max(closing, steps.empty() ? 0.0 : *std::max_element(steps.begin(), steps.end()));
@@ -331,7 +335,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   auto& o = order.order;
   if (config.axis) {
     std::vector<double> angle(k);
-    parallelFor(k, 0, [&](std::size_t j) { angle[j] = angleAbout(*config.axis, at[vertex[j]]); });
+    parallelFor(k, threadsFor(k), [&](std::size_t j) { angle[j] = angleAbout(*config.axis, at[vertex[j]]); });
     double turn = 0.0;  // net angle travelled about the axis
     for (std::size_t j = 0; j + 1 < k; ++j) {
       double d = angle[j + 1] - angle[j];

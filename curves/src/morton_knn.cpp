@@ -14,6 +14,10 @@ namespace {
 
 constexpr double kCells = 2097151.0;  // 2^21 - 1
 
+// Below this many items a parallel region costs more than it saves (on a loaded machine, much more):
+// one thread. The results are the same either way.
+int threadsFor(std::size_t n) { return n >= 32768 ? 0 : 1; }
+
 std::uint64_t spread(std::uint64_t v) {  // 21 bits -> every third of 63
   v &= 0x1fffff;
   v = (v | v << 32) & 0x1f00000000ffffull;
@@ -42,7 +46,7 @@ std::vector<std::uint64_t> mortonCodes(const Points3& points) {
   std::vector<std::uint64_t> codes(points.size());
   if (points.empty()) return codes;
   const auto [lo, scale] = grid(points);
-  parallelFor(points.size(), 0, [&, lo = lo, scale = scale](std::size_t i) {
+  parallelFor(points.size(), threadsFor(points.size()), [&, lo = lo, scale = scale](std::size_t i) {
     const Eigen::Vector3d c = (points[i] - lo) * scale;
     codes[i] = interleave(static_cast<std::uint64_t>(c.x()), static_cast<std::uint64_t>(c.y()), static_cast<std::uint64_t>(c.z()));
   });
@@ -67,7 +71,7 @@ MortonKnn::MortonKnn(const Points3& points) : points_(points) {
     if (!std::isfinite(scale_) || !std::is_sorted(codes_.begin(), codes_.end())) codes_.clear();
   }
   std::vector<Box> leaves((n + kLeaf - 1) / kLeaf);
-  parallelFor(leaves.size(), 0, [&](std::size_t i) {
+  parallelFor(leaves.size(), threadsFor(n), [&](std::size_t i) {
     Box& b = leaves[i];
     for (int d = 0; d < 3; ++d) {
       b.lo[d] = std::numeric_limits<double>::infinity();

@@ -131,10 +131,10 @@ TEST(CurveOrdering, EveryPointGivenTwiceIsStillOneCurve) {
 }
 
 TEST(CurveOrdering, DenseShuffledSeamIdenticalForOneAndTwoThreadsAndInTrueOrder) {
-  // 30,000 samples of an open wavy seam (enough for the parallel k-NN and the parallel edge sort).
+  // 40,000 samples of an open wavy seam (enough for the parallel k-NN and the parallel edge sort).
   Points3 truth;
-  for (int i = 0; i < 30000; ++i) {
-    const double t = M_PI * i / 29999.0;
+  for (int i = 0; i < 40000; ++i) {
+    const double t = M_PI * i / 39999.0;
     truth.emplace_back(50 * std::cos(t), 50 * std::sin(t), 10 * std::sin(2 * t));
   }
   std::vector<std::size_t> truth_index;
