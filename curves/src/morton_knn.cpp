@@ -14,9 +14,9 @@ namespace {
 
 constexpr double kCells = 2097151.0;  // 2^21 - 1
 
-// Below this many items a parallel region costs more than it saves (on a loaded machine, much more):
-// one thread. The results are the same either way.
-int threadsFor(std::size_t n) { return n >= 32768 ? 0 : 1; }
+// Below this many items parallel regions cost more than they save (measured on the loaded 2-core machine:
+// 1e5 points ordered in 0.1 s on one thread, 0.33 s on two): one thread. The results are the same.
+int threadsFor(std::size_t n) { return n >= 262144 ? 0 : 1; }
 
 std::uint64_t spread(std::uint64_t v) {  // 21 bits -> every third of 63
   v &= 0x1fffff;

@@ -98,12 +98,12 @@ class OpenReinsch {
   }
 
   /// max_i |f_i - y_i| for `lambda`. `next` is the lambda the search will most likely ask for next: with
-  /// two threads (and 32768 samples or more) it is solved alongside, and the next call finds it done. A solve is the same arithmetic
+  /// two threads (and 262,144 samples or more) it is solved alongside, and the next call finds it done. A solve is the same arithmetic
   /// on either thread, so the search and its result do not depend on the thread count.
   double deviation(double lambda, double next) {
     for (const Trial& t : trials_)
       if (t.lambda == lambda) return t.deviation;
-    if (resolveThreads(0) > 1 && rhs_.size() >= 32768) {  // smaller: a region costs more than a solve
+    if (resolveThreads(0) > 1 && rhs_.size() >= 262144) {  // smaller: regions cost more than they save
 #pragma omp parallel sections num_threads(2)
       {
 #pragma omp section

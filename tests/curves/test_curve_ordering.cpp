@@ -131,7 +131,7 @@ TEST(CurveOrdering, EveryPointGivenTwiceIsStillOneCurve) {
 }
 
 TEST(CurveOrdering, DenseShuffledSeamIdenticalForOneAndTwoThreadsAndInTrueOrder) {
-  // 40,000 samples of an open wavy seam (enough for the parallel k-NN and the parallel edge sort).
+  // 40,000 samples of an open wavy seam (enough for the parallel edge sort).
   Points3 truth;
   for (int i = 0; i < 40000; ++i) {
     const double t = M_PI * i / 39999.0;
@@ -156,11 +156,11 @@ TEST(CurveOrdering, DenseShuffledSeamIdenticalForOneAndTwoThreadsAndInTrueOrder)
 }
 
 TEST(CurveOrdering, DenseShuffledHelixInItsTrueOrderForOneAndTwoThreads) {
-  // 50,000 points of 2.5 turns (radius 30, rise 14 per turn), shuffled: spacing 0.0094, turns 1500
-  // spacings apart; the k-NN hierarchy has 6,250 leaves and the queries run in parallel blocks.
+  // 300,000 points of 2.5 turns (radius 30, rise 14 per turn), shuffled: spacing 0.0016, turns 9000
+  // spacings apart; enough points for every parallel part of the ordering (k-NN, edge sort, keys).
   Points3 truth;
-  for (int i = 0; i < 50000; ++i) {
-    const double t = 2.5 * 2 * M_PI * i / 49999.0;
+  for (int i = 0; i < 300000; ++i) {
+    const double t = 2.5 * 2 * M_PI * i / 299999.0;
     truth.emplace_back(30 * std::cos(t), 30 * std::sin(t), 14.0 * t / (2 * M_PI));
   }
   std::vector<std::size_t> truth_index;
@@ -173,7 +173,7 @@ TEST(CurveOrdering, DenseShuffledHelixInItsTrueOrderForOneAndTwoThreads) {
   EXPECT_EQ(one.parameter, two.parameter);
   std::vector<std::size_t> order = asTruth(two, truth_index);
   if (order.front() != 0) std::reverse(order.begin(), order.end());
-  EXPECT_EQ(order, iota(50000));
+  EXPECT_EQ(order, iota(300000));
   EXPECT_FALSE(two.order.closed);
 }
 
