@@ -131,7 +131,7 @@ TEST(CurveOrdering, EveryPointGivenTwiceIsStillOneCurve) {
 }
 
 TEST(CurveOrdering, DenseShuffledSeamIdenticalForOneAndTwoThreadsAndInTrueOrder) {
-  // 40,000 samples of an open wavy seam (enough for the parallel edge sort).
+  // 40,000 samples of an open wavy seam.
   Points3 truth;
   for (int i = 0; i < 40000; ++i) {
     const double t = M_PI * i / 39999.0;

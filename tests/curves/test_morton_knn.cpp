@@ -110,7 +110,8 @@ TEST(RadixSort, StableAndTheSameAsStableSort) {
   std::uniform_int_distribution<int> few(0, 50);
   std::normal_distribution<double> wide(0.0, 1e3);
   std::vector<std::pair<double, int>> items;  // many equal keys, negative and positive
-  for (int i = 0; i < 20000; ++i) items.push_back({i % 3 == 0 ? few(rng) - 25.0 : wide(rng), i});
+  // More than 2^21 items: the two halves are sorted on two threads.
+  for (int i = 0; i < (1 << 21) + 1000; ++i) items.push_back({i % 3 == 0 ? few(rng) - 25.0 : wide(rng), i});
   std::vector<std::pair<double, int>> truth = items;
   std::stable_sort(truth.begin(), truth.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   radixSortByKey(items, [](const auto& item) { return orderedKey(item.first); });
