@@ -131,10 +131,10 @@ TEST(CurveOrdering, EveryPointGivenTwiceIsStillOneCurve) {
 }
 
 TEST(CurveOrdering, DenseShuffledSeamIdenticalForOneAndTwoThreadsAndInTrueOrder) {
-  // 30,000 samples of an open wavy seam (enough for the parallel k-NN and the parallel edge sort).
+  // 40,000 samples of an open wavy seam.
   Points3 truth;
-  for (int i = 0; i < 30000; ++i) {
-    const double t = M_PI * i / 29999.0;
+  for (int i = 0; i < 40000; ++i) {
+    const double t = M_PI * i / 39999.0;
     truth.emplace_back(50 * std::cos(t), 50 * std::sin(t), 10 * std::sin(2 * t));
   }
   std::vector<std::size_t> truth_index;
@@ -153,6 +153,28 @@ TEST(CurveOrdering, DenseShuffledSeamIdenticalForOneAndTwoThreadsAndInTrueOrder)
   std::size_t far_off = 0;
   for (std::size_t j = 0; j < along.size(); ++j) far_off += std::abs(static_cast<long>(along[j]) - static_cast<long>(j)) > 5;
   EXPECT_EQ(far_off, 0u);
+}
+
+TEST(CurveOrdering, DenseShuffledHelixInItsTrueOrderForOneAndTwoThreads) {
+  // 300,000 points of 2.5 turns (radius 30, rise 14 per turn), shuffled: spacing 0.0016, turns 9000
+  // spacings apart; enough points for every parallel part of the ordering (k-NN, edge sort, keys).
+  Points3 truth;
+  for (int i = 0; i < 300000; ++i) {
+    const double t = 2.5 * 2 * M_PI * i / 299999.0;
+    truth.emplace_back(30 * std::cos(t), 30 * std::sin(t), 14.0 * t / (2 * M_PI));
+  }
+  std::vector<std::size_t> truth_index;
+  const Points3 points = shuffledNoisy(truth, 0.0, 21, truth_index);
+  omp_set_num_threads(1);
+  const CurveOrderingResult one = orderAlongCurve(points);
+  omp_set_num_threads(2);
+  const CurveOrderingResult two = orderAlongCurve(points);
+  EXPECT_EQ(one.order.order, two.order.order);
+  EXPECT_EQ(one.parameter, two.parameter);
+  std::vector<std::size_t> order = asTruth(two, truth_index);
+  if (order.front() != 0) std::reverse(order.begin(), order.end());
+  EXPECT_EQ(order, iota(300000));
+  EXPECT_FALSE(two.order.closed);
 }
 
 TEST(CurveOrdering, RejectsCoincidentAndTooFewPoints) {
