@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "spacecurve/common/parallel.h"
+#include "spacecurve/common/parallel_tasks.h"
 #include "spacecurve/common/random.h"
 
 namespace spacecurve::fitting::detail {
@@ -207,15 +208,18 @@ std::vector<std::vector<Candidate>> searchAll(const Points3& points, const std::
     tried[g].assign(groups[g].directions.size(), 0);
     for (std::size_t i = 0; i < groups[g].directions.size(); ++i) jobs.emplace_back(g, i);
   }
-  const int threads = std::max(1, resolveThreads(limits.num_threads));
-  const auto count = static_cast<std::ptrdiff_t>(jobs.size());
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 8) if (threads > 1 && count > 16)
-  for (std::ptrdiff_t j = 0; j < count; ++j) {
-    const auto [g, i] = jobs[static_cast<std::size_t>(j)];
-    HypothesisLimits own = limits;
-    own.threshold = groups[g].threshold;
-    best[g][i] = searchDirection(points, sample, groups[g].directions[i], i, own, tried[g][i]);
-  }
+  // Blocks of 16 directions claimed by the caller and one helper per extra thread as they get the CPU
+  // (parallelTasks, not an OpenMP loop: on a busy machine the end-of-loop barrier waited for a thread that was
+  // not scheduled, and two threads were slower than one on Table 1's 62 points).
+  constexpr std::size_t kDirectionsPerTask = 16;
+  parallelTasks((jobs.size() + kDirectionsPerTask - 1) / kDirectionsPerTask, limits.num_threads, [&](std::size_t block) {
+    for (std::size_t j = block * kDirectionsPerTask; j < std::min(jobs.size(), (block + 1) * kDirectionsPerTask); ++j) {
+      const auto [g, i] = jobs[j];
+      HypothesisLimits own = limits;
+      own.threshold = groups[g].threshold;
+      best[g][i] = searchDirection(points, sample, groups[g].directions[i], i, own, tried[g][i]);
+    }
+  });
   for (const auto& group : tried)
     for (const std::size_t t : group) hypotheses += t;
   return best;
