@@ -69,18 +69,19 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 if command -v hyperfine >/dev/null; then
   echo '```sh'
-  echo "hyperfine -N --warmup 3 --runs 30 'build/tools/spacecurve plan samples/seed_table1.tsv -o $out/t.csv' ..."
+  echo "hyperfine -N --warmup 3 --runs 40 'build/tools/spacecurve plan samples/seed_table1.tsv -o $out/t.csv' ... (also --threads 1, --method paper, --help)"
   echo '```'
-  hyperfine -N --warmup 3 --runs 30 --export-markdown "$out/plan.md" --style none \
+  hyperfine -N --warmup 3 --runs 40 --export-markdown "$out/plan.md" --export-json "$out/plan.json" --style none \
     "build/tools/spacecurve plan samples/seed_table1.tsv -o $out/t.csv" \
+    "build/tools/spacecurve plan samples/seed_table1.tsv -o $out/t.csv --threads 1" \
     "build/tools/spacecurve plan samples/seed_table1.tsv -o $out/t.csv --method paper" \
     "build/tools/spacecurve --help" >/dev/null
   cat "$out/plan.md"
   echo
-  # hyperfine gives means; the median of the same kind of runs:
-  for i in $(seq 1 15); do
-    /usr/bin/time -f %e build/tools/spacecurve plan samples/seed_table1.tsv -o "$out/t.csv" 2>&1 >/dev/null | tail -1
-  done | sort -n | awk '{v[NR]=$1} END {print "median wall s of 15 (plan, /usr/bin/time):", v[int((NR+1)/2)]}'
+  # hyperfine's table gives means; the goal is a median:
+  python3 -c 'import json,sys
+for r in json.load(open(sys.argv[1]))["results"]:
+    print("median %.1f ms (user %.1f ms, system %.1f ms) of %d runs: %s" % (r["median"]*1e3, r["user"]*1e3, r["system"]*1e3, len(r["times"]), r["command"]))' "$out/plan.json"
 else
   echo "(hyperfine not installed: apt-get install hyperfine)"
 fi
