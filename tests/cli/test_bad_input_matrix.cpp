@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <random>
 #include <regex>
 #include <string>
@@ -250,6 +251,7 @@ TEST_F(Cli, BadInputMatrix) {
   ASSERT_GE(table.size(), 30u);
   // <file>[:<line>]: [column C: ]<what was wrong>; <what was expected>   (or <option>: ...)
   const std::regex one_line(R"(^spacecurve: [^ :]+(:[0-9]+)?: [^\n]*; [^\n]+\n$)");
+  std::cout << "| row | command | exit code | stderr |\n|---|---|---|---|\n";
   for (const Row& row : table) {
     SCOPED_TRACE(row.name);
     fs::remove_all(dir_);
@@ -264,6 +266,9 @@ TEST_F(Cli, BadInputMatrix) {
     const auto before = entries(dir_);
 
     const CliRun run = runCli(dir_, row.args, row.prefix);
+    // The matrix as it ran (.ci/run prints it): row, command, exit code, first line of stderr.
+    std::cout << "| " << row.name << " | spacecurve " << row.args << " | " << run.exit_code << " (expected "
+              << row.exit_code << ") | " << run.err.substr(0, run.err.find('\n')) << " |\n";
     EXPECT_LT(run.exit_code, 128) << "crashed: " << run.err;
     EXPECT_EQ(run.exit_code, row.exit_code) << run.err;
     EXPECT_NE(run.err.find(row.message), std::string::npos) << run.err;
