@@ -113,6 +113,41 @@ Eigen::Vector3d canonical(Eigen::Vector3d d) {
 
 std::string count(std::size_t n) { return std::to_string(n); }
 
+// Whether the cloud is a dense sample of a curve (a seam), not of a surface: for most of a few hundred
+// sampled points, the PCA of the points within `scale` of it (at least `normal_neighbours` of them) has a
+// middle eigenvalue below 5 % of the largest. The neighbourhood is measured at the scale of the hypothesis
+// threshold, not by the nearest points: on a dense noisy curve the nearest points form a blob of the noise
+// (three similar eigenvalues, a PCA "normal" pointing anywhere), while a surface stays two-dimensional at
+// any scale above its noise. Deterministic: each point's test depends only on its index.
+bool isCurveLike(const Points3& points, double scale, const CylinderFitConfig& config) {
+  constexpr std::size_t kTreePoints = 20000, kQueries = 256;
+  const auto tree_indices = sampleIndices(points.size(), kTreePoints, config.seed + 4);
+  Points3 tree_points;
+  tree_points.reserve(tree_indices.size());
+  for (const std::size_t i : tree_indices) tree_points.push_back(points[i]);
+  const KdTree3 tree(tree_points);
+  const auto queries = sampleIndices(points.size(), kQueries, config.seed + 5);
+  std::vector<char> linear(queries.size(), 0);
+  parallelFor(queries.size(), config.num_threads, [&](std::size_t k) {
+    std::vector<std::size_t> near;
+    tree.indicesWithin(points[queries[k]], scale, near);
+    if (near.size() < static_cast<std::size_t>(config.normal_neighbours)) {
+      near.clear();
+      for (const auto& nb : tree.nearest(points[queries[k]], static_cast<std::size_t>(config.normal_neighbours)))
+        near.push_back(nb.index);
+    }
+    if (near.size() < 3) return;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const std::size_t i : near) mean += tree_points[i];
+    mean /= static_cast<double>(near.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const std::size_t i : near) cov += (tree_points[i] - mean) * (tree_points[i] - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov, Eigen::EigenvaluesOnly);
+    linear[k] = eig.eigenvalues()[1] < 0.05 * eig.eigenvalues()[2];
+  });
+  return 2 * static_cast<std::size_t>(std::count(linear.begin(), linear.end(), 1)) > queries.size();
+}
+
 // PCA normals of the sample points from their nearest neighbours within a subsample of the cloud. Returns
 // none when most neighbourhoods are linear (dense samples of a curve, not of a surface).
 Points3 estimateNormals(const Points3& points, const std::vector<std::size_t>& sample, const CylinderFitConfig& config) {
@@ -211,7 +246,9 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
   CylinderFitResult result;
   std::vector<Candidate> candidates;
   const bool dense = normals == nullptr && n >= config.dense_points;
-  bool use_normals = (normals != nullptr || dense) && !planar;
+  // A dense curve (a lone seam) has no surface normals: its axis is searched over directions instead.
+  const bool curve = dense && !planar && isCurveLike(points, 3.0 * coarse, config);
+  bool use_normals = (normals != nullptr || (dense && !curve)) && !planar;
   Points3 sample_normals;
   auto scoring = sampleIndices(n, use_normals ? config.max_dense_scoring_points : config.max_scoring_points, config.seed + 1);
   if (use_normals) {

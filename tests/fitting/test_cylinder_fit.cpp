@@ -95,6 +95,85 @@ TEST(DenseScan, MillionPointsOn270DegreesWithClutter) {
   EXPECT_GE(fit.model.inliers, 790000u);
 }
 
+// A dense noisy curve on the cylinder, in order along it: theta in [0, span) (closed) or [0, span] (open),
+// height pitch * theta + amplitude * sin(waves * theta), noise sigma per coordinate. A lone seam scanned
+// densely: no surface around it, so no surface normals.
+Points3 denseCurve(const test::TrueCylinder& c, std::size_t n, double span, double pitch, double amplitude, int waves,
+                   double sigma, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, sigma);
+  const bool closed = span >= 2 * M_PI - 1e-9;
+  Points3 points;
+  points.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double theta = span * static_cast<double>(i) / static_cast<double>(closed ? n : n - 1);
+    points.push_back(c.at(theta, pitch * theta + amplitude * std::sin(waves * theta)) +
+                     Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+  }
+  return points;
+}
+
+// A closed wave seam like make_big_cloud.py's (radius 50, amplitude 15, 2 waves, sigma 0.02) seen along
+// the horizontal diagonal is a parabola, close to a circle of radius ~56 (rms 0.7, all within 1 % of the
+// diagonal): the cylinder the PCA-normal pairs used to find. Tilted 0-30 degrees, offset 0-20, 10^4-10^5
+// points: the true cylinder, through the direction search.
+class DenseClosedSeam : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(DenseClosedSeam, RecoversTheTrueCylinder) {
+  std::mt19937 rng(300 + GetParam());
+  std::uniform_real_distribution<double> radius(30, 80), tilt(0, 30), offset(0, 20), amplitude(0.2, 0.4);
+  std::uniform_int_distribution<int> waves(2, 3);
+  const test::TrueCylinder truth = test::tiltedCylinder(rng, GetParam() == 1 ? 50.0 : radius(rng),
+                                                        GetParam() == 1 ? 0.0 : tilt(rng), offset(rng));
+  const double a = GetParam() == 1 ? 15.0 : amplitude(rng) * truth.radius;
+  const int w = GetParam() == 1 ? 2 : waves(rng);
+  const std::size_t n = GetParam() % 2 ? 100000 : 10000;
+  const Points3 points = denseCurve(truth, n, 2 * M_PI, 0.0, a, w, 0.02, rng);
+  const CylinderFitResult fit = fitCylinder(points);
+  EXPECT_FALSE(fit.used_normals);
+  EXPECT_LE(axisAngleDeg(fit.model.axis.direction, truth.axis.direction), 0.5);
+  EXPECT_NEAR(fit.model.radius, truth.radius, 0.005 * truth.radius);
+  EXPECT_LE(distanceToLine(truth.axis, fit.model.axis.point), 0.005 * truth.radius);
+  EXPECT_LE(fit.model.rms, 0.03);  // sigma 0.02 per coordinate: about 0.02 across the surface
+  EXPECT_GE(fit.model.inliers, 99 * n / 100);
+}
+INSTANTIATE_TEST_SUITE_P(Seeds, DenseClosedSeam, ::testing::Range(1u, 7u));
+
+// An open helix of 1.5 turns (pitch: 0.6 radius a turn) with a small wave on it, 3 * 10^4 points.
+class DenseOpenHelix : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(DenseOpenHelix, RecoversTheTrueCylinder) {
+  std::mt19937 rng(400 + GetParam());
+  std::uniform_real_distribution<double> radius(30, 80), tilt(0, 30), offset(0, 20);
+  const test::TrueCylinder truth = test::tiltedCylinder(rng, radius(rng), tilt(rng), offset(rng));
+  const double pitch = 0.6 * truth.radius / (2 * M_PI);
+  const Points3 points = denseCurve(truth, 30000, 3 * M_PI, pitch, 0.05 * truth.radius, 3, 0.02, rng);
+  const CylinderFitResult fit = fitCylinder(points);
+  EXPECT_FALSE(fit.used_normals);
+  EXPECT_LE(axisAngleDeg(fit.model.axis.direction, truth.axis.direction), 0.5);
+  EXPECT_NEAR(fit.model.radius, truth.radius, 0.005 * truth.radius);
+  EXPECT_LE(fit.model.rms, 0.03);
+}
+INSTANTIATE_TEST_SUITE_P(Seeds, DenseOpenHelix, ::testing::Range(1u, 5u));
+
+TEST(DenseSeam, IsDeterministicForAnyThreadCountAndADenseSurfaceKeepsItsNormals) {
+  std::mt19937 rng(11);
+  const test::TrueCylinder truth = test::tiltedCylinder(rng, 50.0, 15.0, 5.0);
+  const Points3 points = denseCurve(truth, 50000, 2 * M_PI, 0.0, 15.0, 2, 0.02, rng);
+  CylinderFitConfig one, two;
+  one.num_threads = 1;
+  two.num_threads = 2;
+  const CylinderFitResult a = fitCylinder(points, nullptr, one), b = fitCylinder(points, nullptr, two);
+  EXPECT_EQ(a.model.axis.direction, b.model.axis.direction);
+  EXPECT_EQ(a.model.axis.point, b.model.axis.point);
+  EXPECT_EQ(a.model.radius, b.model.radius);
+  EXPECT_EQ(a.inliers, b.inliers);
+  // A dense partial scan of the surface is not taken for a curve: its PCA normals are used.
+  const test::Scene scan = test::denseScan(truth, 20000, 4.0, 80.0, 0.05, 0.1, rng);
+  const CylinderFitResult surface = fitCylinder(scan.points);
+  EXPECT_TRUE(surface.used_normals);
+  EXPECT_LE(axisAngleDeg(surface.model.axis.direction, truth.axis.direction), 0.05);
+}
+
 TEST(CylinderFit, ExactPointsAreFitExactly) {
   std::mt19937 rng(3);
   const test::TrueCylinder truth = test::tiltedCylinder(rng, 40.0, 12.0, 3.0);
