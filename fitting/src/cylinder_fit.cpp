@@ -305,10 +305,11 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals, con
     best.iterations += again.iterations;
     best.converged = again.converged;
   }
-  // Final pass over every point at the settled threshold.
+  // Final pass over every point at the settled threshold (its sums of up to millions of terms: a rejected
+  // step within a relative 1e-12 of the current sum is taken for rounding, the minimum reached).
   detail::InlierSet inliers = detail::inliersWithin(points, best.cylinder, best.threshold, config.num_threads);
   if (inliers.indices.size() >= kMinPoints && n > subset.size()) {
-    const detail::Refined r = detail::refineCylinder(points, inliers.indices, best.cylinder, 10, config.num_threads);
+    const detail::Refined r = detail::refineCylinder(points, inliers.indices, best.cylinder, 10, config.num_threads, 1e-12);
     best.cylinder = r.cylinder;
     best.iterations += r.iterations;
     inliers = detail::inliersWithin(points, best.cylinder, best.threshold, config.num_threads);

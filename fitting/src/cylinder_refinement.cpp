@@ -98,7 +98,7 @@ InlierSet inliersWithin(const Points3& points, const Cylinder& c, double thresho
 }
 
 Refined refineCylinder(const Points3& points, const std::vector<std::size_t>& indices, const Cylinder& start,
-                       int max_iterations, int num_threads) {
+                       int max_iterations, int num_threads, double rounding) {
   Refined result;
   result.cylinder = start;
   if (indices.size() < 5) return result;
@@ -131,6 +131,10 @@ Refined refineCylinder(const Points3& points, const std::vector<std::size_t>& in
         break;
       }
     } else {
+      if (trial_normal.sse - normal.sse <= rounding * normal.sse) {  // at the minimum to rounding
+        result.converged = true;
+        break;
+      }
       lambda *= 10.0;
       if (lambda > 1e12) {  // no descent left: at the minimum to machine precision
         result.converged = true;

@@ -22,8 +22,12 @@ struct Refined {
 
 /// Minimises sum_i (|(x_i - p) x d| - r)^2 over the points `indices` of `points`, from `start`.
 /// The result's axis point is the one nearest the points' centroid.
+/// `rounding` > 0: a rejected step that raises the sum by at most `rounding` times it ends the refinement
+/// as converged. At the minimum of a sum over millions of points the step is rounding noise (|delta| ~
+/// 1e-10, far above the 1e-13 step test) and the trial sums differ from the current one only by rounding
+/// (relative ~1e-15), so Levenberg-Marquardt would raise lambda until `max_iterations`, one full pass each.
 Refined refineCylinder(const Points3& points, const std::vector<std::size_t>& indices, const Cylinder& start,
-                       int max_iterations, int num_threads);
+                       int max_iterations, int num_threads, double rounding = 0.0);
 
 /// Distance |(x - p) x d| - r of each point of `indices` (or of every point when `indices` is null).
 std::vector<double> residuals(const Points3& points, const std::vector<std::size_t>* indices, const Cylinder& c,
