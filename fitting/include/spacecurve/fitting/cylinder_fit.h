@@ -35,7 +35,9 @@ struct CylinderFitConfig {
   int refinement_iterations = 50;         ///< Levenberg-Marquardt iterations per refinement
   double min_inlier_fraction = 0.1;       ///< fewer inliers than this fraction: no cylinder found
   /// Clouds of at least this many points without normals are dense: normals are estimated for the
-  /// scoring subsample (PCA of `normal_neighbours` nearest points) and 2-point hypotheses are used.
+  /// scoring subsample (PCA of `normal_neighbours` nearest points) and 2-point hypotheses are used,
+  /// unless the cloud is a dense curve (a lone seam: linear within 3 hypothesis thresholds of most of
+  /// 256 sampled points), which has no surface normals and takes the direction search.
   std::size_t dense_points = 5000;
   int normal_neighbours = 20;
   std::size_t max_dense_scoring_points = 2000;  ///< scoring subsample of a dense cloud
