@@ -58,6 +58,7 @@ add_library(spacecurve_core OBJECT
   common/src/point_grid.cpp
   io/src/atomic_file.cpp
   io/src/point_reader.cpp
+  io/src/mapped_file.cpp
   io/src/text_point_reader.cpp
   io/src/pcd_fast_reader.cpp
   io/src/pcl_header_check.cpp

@@ -20,6 +20,7 @@ spacecurve_test(test_io
   io/test_text_chunks.cpp
   io/test_pcl_point_reader.cpp
   io/test_pcd_fast_reader.cpp
+  io/test_mapped_input_guard.cpp
   io/test_atomic_file.cpp
   io/test_pose_csv.cpp
   io/test_pose_writers.cpp

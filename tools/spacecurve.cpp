@@ -13,10 +13,12 @@
 #include "render_command.h"
 #include "render_launcher.h"
 #include "spacecurve/common/error.h"
+#include "spacecurve/io/mapped_input_guard.h"
 #include "spacecurve/version.h"
 
 int main(int argc, char** argv) {
   using spacecurve::ExitCode;
+  spacecurve::io::installMappedInputGuard();  // an input truncated while mapped: an error line, not SIGBUS
   CLI::App app{"spacecurve: robot tool poses along space curves through measured target points"};
   app.footer(
       "Examples:\n"

@@ -74,9 +74,6 @@ PointGrid::PointGrid(const Points3& points, int num_threads) {
   points_.resize(n);
   index_.resize(n);
   std::vector<std::uint32_t> cell_by_slot(n);
-  struct Nothing {
-    Nothing& operator+=(const Nothing&) { return *this; }
-  };
   // Pass 1 in parts of about equal numbers of slots, each a range of whole buckets: every part reads all of
   // cell_of and writes only its own buckets, in input order, so the result is that of one part.
   const std::size_t parts = n < (1u << 16) ? 1 : static_cast<std::size_t>(std::min(4, resolveThreads(num_threads)));
@@ -87,9 +84,9 @@ PointGrid::PointGrid(const Points3& points, int num_threads) {
         bucket_start.begin());
   first_bucket[0] = 0;
   std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
-  blockedReduce<Nothing>(
+  parallelBlocks(
       parts, num_threads,
-      [&](std::size_t b, std::size_t e, Nothing&) {
+      [&](std::size_t b, std::size_t e) {
         for (std::size_t t = b; t < e; ++t) {
           const std::uint32_t lo = static_cast<std::uint32_t>(first_bucket[t]), hi = static_cast<std::uint32_t>(first_bucket[t + 1]);
           for (std::size_t i = 0; i < n; ++i) {
@@ -106,9 +103,9 @@ PointGrid::PointGrid(const Points3& points, int num_threads) {
   // Pass 2: each bucket by cell, through a buffer; start_ of its cells.
   start_.assign(total + 1, 0);
   start_[total] = static_cast<std::uint32_t>(n);
-  blockedReduce<Nothing>(
+  parallelBlocks(
       buckets, num_threads,
-      [&](std::size_t b0, std::size_t b1, Nothing&) {
+      [&](std::size_t b0, std::size_t b1) {
         std::vector<std::pair<Eigen::Vector3d, std::uint32_t>> buffer;
         std::vector<std::uint32_t> at;
         for (std::size_t b = b0; b < b1; ++b) {

@@ -21,14 +21,11 @@ namespace {
 
 // Everything below works on the points renumbered in Morton (Z-curve) order, "vertex" ids: neighbours
 // in space are then neighbours in memory, which the k-NN queries, the union-find and the breadth-first
-// searches over a million vertices need. Every tie is still broken by the caller's indices (`perm`), so
-// the result is the one of the same algorithm on the caller's numbering.
+// searches over a million vertices need. Ties in the edge order are broken by the caller's indices
+// (`perm`); ties among equally distant k-NN candidates by vertex id (MortonKnn), as the k-d tree before it
+// broke them by its own order. Either way the result is deterministic and the same for any thread count.
 using Id = std::uint32_t;
 constexpr Id kNone = std::numeric_limits<Id>::max();
-
-// Below this many items parallel regions cost more than they save (measured on the loaded 2-core machine:
-// 1e5 points ordered in 0.1 s on one thread, 0.33 s on two): one thread. The results are the same.
-int threadsFor(std::size_t n) { return n >= 262144 ? 0 : 1; }
 
 struct Edge {
   double length;
@@ -71,7 +68,7 @@ std::vector<Edge> spanningForest(const Renumbered& r, int k) {
   std::vector<Id> other(n * per, kNone);
   std::vector<double> length(n * per, 0.0);
   constexpr std::size_t kBlock = 4096;
-  parallelFor((n + kBlock - 1) / kBlock, threadsFor(n), [&](std::size_t block) {
+  parallelFor((n + kBlock - 1) / kBlock, threadsForItems(n), [&](std::size_t block) {
     std::vector<Id> index(per + 1);
     std::vector<double> squared(per + 1);
     for (std::size_t v = block * kBlock; v < std::min(n, (block + 1) * kBlock); ++v) {
@@ -93,7 +90,7 @@ std::vector<Edge> spanningForest(const Renumbered& r, int k) {
     return false;
   };
   std::vector<char> keep(n * per, 0);
-  parallelFor(n, threadsFor(n), [&](std::size_t v) {
+  parallelFor(n, threadsForItems(n), [&](std::size_t v) {
     for (std::size_t s = v * per; s < (v + 1) * per; ++s) {
       const Id w = other[s];
       keep[s] = w != kNone && (w > v || !lists(w, static_cast<Id>(v)));
@@ -199,7 +196,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   Renumbered r;
   r.perm = mortonOrder(points);
   r.points.resize(n);
-  parallelFor(n, threadsFor(n), [&](std::size_t v) { r.points[v] = points[r.perm[v]]; });
+  parallelFor(n, threadsForItems(n), [&](std::size_t v) { r.points[v] = points[r.perm[v]]; });
   const Points3& at = r.points;  // by vertex id
   const std::vector<Edge> forest = spanningForest(r, config.neighbours);
   std::vector<double> lengths;  // repeated points give zero-length edges: they do not set the spacing
@@ -295,7 +292,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
     Id v;
   };
   std::vector<Keyed> keyed(queue.size());
-  parallelFor(queue.size(), threadsFor(n), [&](std::size_t q) {
+  parallelFor(queue.size(), threadsForItems(n), [&](std::size_t q) {
     const Id v = queue[q];
     const std::size_t i = anchor[v];
     const double offset = on_path[v] ? 0.0 : (at[v] - at[path[i]]).dot(direction(i));
@@ -303,7 +300,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   });
   parallelSort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) {
     return x.key < y.key || (x.key == y.key && x.index < y.index);
-  }, threadsFor(n));
+  }, threadsForItems(n));
   CurveOrder& order = result.order;
   std::vector<Id> vertex(keyed.size());  // the ordered points' vertex ids
   order.order.resize(keyed.size());
@@ -318,7 +315,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   // Steps, closure.
   const std::size_t k = order.order.size();
   std::vector<double> steps(k - 1);
-  parallelFor(k - 1, threadsFor(k), [&](std::size_t j) { steps[j] = (at[vertex[j + 1]] - at[vertex[j]]).norm(); });
+  parallelFor(k - 1, threadsForItems(k), [&](std::size_t j) { steps[j] = (at[vertex[j + 1]] - at[vertex[j]]).norm(); });
   order.median_step = median(steps);
   const double closing = (points[order.order.back()] - points[order.order.front()]).norm();
   order.largest_gap = std::max(closing, steps.empty() ? 0.0 : *std::max_element(steps.begin(), steps.end()));
@@ -335,7 +332,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   auto& o = order.order;
   if (config.axis) {
     std::vector<double> angle(k);
-    parallelFor(k, threadsFor(k), [&](std::size_t j) { angle[j] = angleAbout(*config.axis, at[vertex[j]]); });
+    parallelFor(k, threadsForItems(k), [&](std::size_t j) { angle[j] = angleAbout(*config.axis, at[vertex[j]]); });
     double turn = 0.0;  // net angle travelled about the axis
     for (std::size_t j = 0; j + 1 < k; ++j) {
       double d = angle[j + 1] - angle[j];

@@ -22,10 +22,6 @@ void SamplingConfig::validate() const {
 
 namespace {
 
-// Below this many items parallel regions cost more than they save (measured on the loaded 2-core machine:
-// 1e5 points ordered in 0.1 s on one thread, 0.33 s on two): one thread. The results are the same.
-int threadsFor(std::size_t n) { return n >= 262144 ? 0 : 1; }
-
 // Local position u in segment i where the arc length from its start is `target` (Newton, safeguarded).
 double uAtLength(const CubicSpline3& spline, std::size_t i, double target, double guess) {
   const double total = spline.arcLength(i);
@@ -69,7 +65,7 @@ void checkPoseCount(const std::vector<int>& parts) {
 std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfig& config) {
   config.validate();
   std::vector<int> parts(spline.segmentCount(), config.subdivisions);
-  parallelFor(spline.segmentCount(), threadsFor(spline.segmentCount()), [&](std::size_t i) {  // each segment on its own
+  parallelFor(spline.segmentCount(), threadsForItems(spline.segmentCount()), [&](std::size_t i) {  // each segment on its own
     const double length = spline.arcLength(i);
     const auto capped = [](double count) { return static_cast<int>(std::min(std::ceil(count), 1e6)); };
     if (config.step > 0.0) parts[i] = std::max(parts[i], capped(length / config.step - 1e-9));
@@ -109,7 +105,7 @@ std::vector<CurveSample> sampleParts(const CubicSpline3& spline, const std::vect
   // Segment lengths in parallel; where each segment starts (arc length, first sample) summed in order.
   std::vector<double> length(segments), before(segments);
   std::vector<std::size_t> first(segments + 1, 0);
-  parallelFor(segments, threadsFor(segments), [&](std::size_t i) { length[i] = spline.arcLength(i); });
+  parallelFor(segments, threadsForItems(segments), [&](std::size_t i) { length[i] = spline.arcLength(i); });
   double total = 0.0;
   for (std::size_t i = 0; i < segments; ++i) {
     before[i] = total;
@@ -118,7 +114,7 @@ std::vector<CurveSample> sampleParts(const CubicSpline3& spline, const std::vect
   }
   const bool end_sample = !spline.closed() && segments > 0;
   std::vector<CurveSample> samples(first[segments] + (end_sample ? 1 : 0));
-  parallelFor(segments, threadsFor(segments), [&](std::size_t i) {
+  parallelFor(segments, threadsForItems(segments), [&](std::size_t i) {
     const std::size_t parts_here = count(i);
     for (std::size_t j = 0; j < parts_here; ++j) {
       const int jj = static_cast<int>(j), n = static_cast<int>(parts_here);

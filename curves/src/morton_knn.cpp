@@ -14,10 +14,6 @@ namespace {
 
 constexpr double kCells = 2097151.0;  // 2^21 - 1
 
-// Below this many items parallel regions cost more than they save (measured on the loaded 2-core machine:
-// 1e5 points ordered in 0.1 s on one thread, 0.33 s on two): one thread. The results are the same.
-int threadsFor(std::size_t n) { return n >= 262144 ? 0 : 1; }
-
 std::uint64_t spread(std::uint64_t v) {  // 21 bits -> every third of 63
   v &= 0x1fffff;
   v = (v | v << 32) & 0x1f00000000ffffull;
@@ -46,7 +42,7 @@ std::vector<std::uint64_t> mortonCodes(const Points3& points) {
   std::vector<std::uint64_t> codes(points.size());
   if (points.empty()) return codes;
   const auto [lo, scale] = grid(points);
-  parallelFor(points.size(), threadsFor(points.size()), [&, lo = lo, scale = scale](std::size_t i) {
+  parallelFor(points.size(), threadsForItems(points.size()), [&, lo = lo, scale = scale](std::size_t i) {
     const Eigen::Vector3d c = (points[i] - lo) * scale;
     codes[i] = interleave(static_cast<std::uint64_t>(c.x()), static_cast<std::uint64_t>(c.y()), static_cast<std::uint64_t>(c.z()));
   });
@@ -71,7 +67,7 @@ MortonKnn::MortonKnn(const Points3& points) : points_(points) {
     if (!std::isfinite(scale_) || !std::is_sorted(codes_.begin(), codes_.end())) codes_.clear();
   }
   std::vector<Box> leaves((n + kLeaf - 1) / kLeaf);
-  parallelFor(leaves.size(), threadsFor(n), [&](std::size_t i) {
+  parallelFor(leaves.size(), threadsForItems(n), [&](std::size_t i) {
     Box& b = leaves[i];
     for (int d = 0; d < 3; ++d) {
       b.lo[d] = std::numeric_limits<double>::infinity();

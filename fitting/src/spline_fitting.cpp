@@ -103,7 +103,7 @@ class OpenReinsch {
   double deviation(double lambda, double next) {
     for (const Trial& t : trials_)
       if (t.lambda == lambda) return t.deviation;
-    if (resolveThreads(0) > 1 && rhs_.size() >= 262144) {  // smaller: regions cost more than they save
+    if (resolveThreads(0) > 1 && rhs_.size() >= kMinParallelItems) {  // smaller: regions cost more than they save
 #pragma omp parallel sections num_threads(2)
       {
 #pragma omp section

@@ -12,9 +12,14 @@
 
 namespace spacecurve::io::detail {
 
+/// Bookkeeping for io::installMappedInputGuard (mapped_file.cpp): which file is mapped now.
+void noteMapped(const std::string& path);
+void noteUnmapped();
+
 /// The bytes of `path`, mapped read-only (empty when the file is empty, not a regular file or cannot be
 /// mapped). Pages are faulted in by whoever reads them first, so threads that read disjoint parts map
-/// their parts in parallel. Undefined (SIGBUS) if the file is truncated while mapped.
+/// their parts in parallel. A file truncated while mapped raises SIGBUS on the next page read; programs turn
+/// that into an error line with io::installMappedInputGuard().
 class MappedFile {
  public:
   explicit MappedFile(const std::string& path) {
@@ -27,12 +32,15 @@ class MappedFile {
       if (p != MAP_FAILED) {
         data_ = static_cast<const char*>(p);
         size_ = size;
+        noteMapped(path);
       }
     }
     ::close(fd);
   }
   ~MappedFile() {
-    if (data_) ::munmap(const_cast<char*>(data_), size_);
+    if (!data_) return;
+    ::munmap(const_cast<char*>(data_), size_);
+    noteUnmapped();
   }
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;

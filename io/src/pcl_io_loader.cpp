@@ -5,6 +5,7 @@
 #include <dlfcn.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,34 +27,52 @@ constexpr const char* kNeededFor =
     "PCL's I/O module, needed to read .ply files and .pcd files other than plain ascii/binary x y z and to write "
     ".pcd clouds (installed by cmake --install)";
 
+// Beside the program, then the install tree's folder; none when the program's own path is unknown (no
+// /proc): a module is never looked for in the working directory.
 std::vector<std::filesystem::path> candidates() {
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::filesystem::path dir = ec ? std::filesystem::path(".") : self.parent_path();
+  if (ec) return {};
+  const std::filesystem::path dir = self.parent_path();
   return {dir / kModule, (dir / SPACECURVE_PLUGIN_RELDIR / kModule).lexically_normal()};
 }
 
+// The first candidate that loads; a candidate that exists but fails (a stale module beside the program) does
+// not hide the installed one, and its failure is the one reported if none loads.
 const PclIo& load() {
   const auto paths = candidates();
+  std::optional<InputError> first_failure;
   std::error_code ec;
   for (const auto& path : paths) {
     if (!std::filesystem::exists(path, ec)) continue;
     void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
       const char* why = ::dlerror();
-      throw InputError(path.string(), 0, 0,
-                       std::string("cannot be loaded (") + (why ? why : "unknown dlopen error") + "); expected " +
-                           kNeededFor);
+      if (!first_failure)
+        first_failure.emplace(path.string(), 0, 0,
+                              std::string("cannot be loaded (") + (why ? why : "unknown dlopen error") + "); expected " +
+                                  kNeededFor);
+      continue;
     }
     using Entry = const PclIo* (*)(int);
     const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "spacecurve_pcl_io"));
     const PclIo* io = entry ? entry(kPclIoAbi) : nullptr;
-    if (io == nullptr)
-      throw InputError(path.string(), 0, 0,
-                       "is not this program's module (no spacecurve_pcl_io entry of ABI " + std::to_string(kPclIoAbi) +
-                           "); expected the " + kModule + " built with this spacecurve, " + kNeededFor);
+    if (io == nullptr) {
+      ::dlclose(handle);
+      if (!first_failure)
+        first_failure.emplace(path.string(), 0, 0,
+                              "is not this program's module (no spacecurve_pcl_io entry of ABI " +
+                                  std::to_string(kPclIoAbi) + "); expected the " + kModule +
+                                  " built with this spacecurve, " + kNeededFor);
+      continue;
+    }
     return *io;
   }
+  if (first_failure) throw *first_failure;
+  if (paths.empty())
+    throw InputError(kModule, 0, 0,
+                     "not found (the program's own folder is unknown: /proc/self/exe cannot be read); expected " +
+                         std::string(kNeededFor));
   throw InputError(kModule, 0, 0,
                    "not found (looked for " + paths[0].string() + " and " + paths[1].string() + "); expected " +
                        kNeededFor);

@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <cctype>
 #include <cstring>
+#include <string>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
@@ -133,8 +135,10 @@ PointSet readWithPcl(const std::string& path, const ReadOptions& options) {
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
-  const bool is_ply = path.size() >= 4 && (path.compare(path.size() - 4, 4, ".ply") == 0 ||
-                                           path.compare(path.size() - 4, 4, ".PLY") == 0);
+  // The same rule as readPclPoints (any letter case): a PLY handed to PCL's PCD reader crashes it.
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : std::string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool is_ply = ext == ".ply";
   int status = -1;
   try {
     if (is_ply) {

@@ -1,6 +1,7 @@
 // PCD point clouds through PCL's writer (header, binary_compressed). Needs libpcl_io: built into the library
 // and into the command line's module spacecurve_pcl_io.so (pcl_io.h).
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include <pcl/PCLPointCloud2.h>
@@ -30,6 +31,12 @@ pcl::PCLPointCloud2 toBlob(const PointSet& set) {
     for (const char* n : {"normal_x", "normal_y", "normal_z"}) add(n, pcl::PCLPointField::FLOAT32);
   if (!set.intensity.empty()) add("intensity", pcl::PCLPointField::FLOAT32);
   if (!set.rgb.empty()) add("rgb", pcl::PCLPointField::UINT32);
+  // PCL's blob counts its bytes in 32 bits (row_step = point_step * width).
+  if (set.points.size() > std::numeric_limits<std::uint32_t>::max() / blob.point_step)
+    throw OutputError("a PCD of " + std::to_string(set.points.size()) + " points of " +
+                      std::to_string(blob.point_step) + " bytes is over PCL's 4 GiB limit; expected at most " +
+                      std::to_string(std::numeric_limits<std::uint32_t>::max() / blob.point_step) +
+                      " points (write .xyz or .csv instead)");
   blob.width = static_cast<std::uint32_t>(set.points.size());
   blob.height = 1;
   blob.is_dense = true;

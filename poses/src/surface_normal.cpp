@@ -342,13 +342,10 @@ std::vector<SurfaceEstimate> SurfaceNormal::Impl::all(const Points3& queries) co
   };
   std::vector<LocalFit> fits(distinct.size());
   // Blocks of 8 fits (each tens of microseconds): parallel even for a few hundred distinct points.
-  struct Nothing {
-    Nothing& operator+=(const Nothing&) { return *this; }
-  };
   std::vector<std::exception_ptr> failed(distinct.size());  // the first in order is rethrown, for any thread count
-  blockedReduce<Nothing>(
+  parallelBlocks(
       distinct.size(), config.num_threads,
-      [&](std::size_t b, std::size_t e, Nothing&) {
+      [&](std::size_t b, std::size_t e) {
         for (std::size_t i = b; i < e; ++i) try {
             fits[i] = fitAt(grid.slotPoint(distinct[i]));
           } catch (...) {

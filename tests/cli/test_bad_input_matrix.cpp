@@ -5,6 +5,7 @@
 // ends, a byte-order mark) exit 0 with the same poses as the plain file.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -53,6 +54,14 @@ std::string wave() {
     const double a = i * 2 * M_PI / 60;
     return num(45 * std::cos(a)) + "," + num(45 * std::sin(a)) + "," + num(20 * std::sin(3 * a));
   }, 60);
+}
+
+// An ascii PLY of the same points as `rows` (x,y,z per line).
+std::string plyOf(std::string rows) {
+  const auto n = std::count(rows.begin(), rows.end(), '\n');
+  std::replace(rows.begin(), rows.end(), ',', ' ');
+  return "ply\nformat ascii 1.0\nelement vertex " + std::to_string(n) +
+         "\nproperty double x\nproperty double y\nproperty double z\nend_header\n" + rows;
 }
 
 std::string pcdHeader(const std::string& width, const std::string& points, const std::string& data) {
@@ -143,6 +152,8 @@ std::vector<Row> rows() {
        "in.pcd:2: column 1: 'FIELDZ' is not a PCD header keyword; expected"},
       {"PCD of NaN points only", "in.pcd", pcdHeader("3", "3", "ascii") + "nan nan nan\nnan nan nan\nnan nan nan\n",
        "plan in.pcd" + kOut, 3, "holds no finite points (3 non-finite dropped)"},
+      // The extension's letter case decides nothing: a PLY named .Ply once reached PCL's PCD reader (SIGSEGV).
+      {"PLY with a mixed-case extension", "in.Ply", plyOf(wave()), "plan in.Ply" + kOut, 0, "60 points read"},
       {"PLY with faces only", "in.ply",
        "ply\nformat ascii 1.0\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n3 0 1 2\n3 0 2 3\n",
        "plan in.ply" + kOut, 3, "PLY has no vertices (faces only?); expected an 'element vertex N'"},

@@ -24,6 +24,13 @@ inline int resolveThreads(int requested) {
 #endif
 }
 
+/// Below this many items a parallel region costs more than it saves (measured on the loaded 2-core machine:
+/// 1e5 curve points ordered in 0.1 s on one thread, 0.33 s on two). Results never depend on it.
+constexpr std::size_t kMinParallelItems = 262144;
+
+/// The thread count for a loop over `n` items: OpenMP's default (0) from kMinParallelItems on, else 1.
+inline int threadsForItems(std::size_t n) { return n >= kMinParallelItems ? 0 : 1; }
+
 /// \brief Sums `Partial`s over `[0, n)`: `f(begin, end, partial)` fills one block's partial result.
 /// `Partial` must value-initialise to zero and provide `+=`. Blocks are fixed (independent of threads).
 template <class Partial, class F>
@@ -46,6 +53,16 @@ Partial blockedReduce(std::size_t n, int num_threads, F&& f, std::size_t block =
   Partial total{};
   for (const Partial& p : partial) total += p;
   return total;
+}
+
+/// \brief `f(begin, end)` for the fixed blocks of `block` items of `[0, n)`, blocks in parallel (also when
+/// there are only a few: for coarse items); `f` must write only its own outputs.
+template <class F>
+void parallelBlocks(std::size_t n, int num_threads, F&& f, std::size_t block) {
+  struct Nothing {
+    Nothing& operator+=(const Nothing&) { return *this; }
+  };
+  blockedReduce<Nothing>(n, num_threads, [&](std::size_t begin, std::size_t end, Nothing&) { f(begin, end); }, block);
 }
 
 /// \brief `f(i)` for every `i` in `[0, n)`, in parallel; `f` must write only its own outputs. An exception
