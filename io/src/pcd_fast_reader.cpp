@@ -79,9 +79,11 @@ std::size_t convertBinary(const char* body, std::size_t step, const Axis (&axes)
   constexpr std::size_t kBlock = 1 << 16;
   const std::size_t n = out.size(), blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::size_t> non_finite(blocks, 0);
-  // Below half a million rows (a few ms of work) one thread: a helper would save less than it risks
-  // losing when the machine is busy and it is preempted in the middle of its block.
-  parallelTasks(blocks, n < (std::size_t{1} << 19) ? 1 : 0, [&](std::size_t b) {
+  // Below 2^21 rows (a few tens of ms) one thread: a helper saves less than it costs. Measured on the quiet
+  // 2-core VM at 1e6 rows: 25 ms on one thread, 44-66 ms on two (the kernel's TLB shootdowns between the two
+  // threads' page faults, smp_call_function_many_cond in perf); from 3e6 rows two threads win (24-32 ms
+  // against 49-57 ms).
+  parallelTasks(blocks, n < (std::size_t{1} << 21) ? 1 : 0, [&](std::size_t b) {
     const std::size_t end = std::min(n, (b + 1) * kBlock);
     std::size_t bad = 0;
     for (std::size_t i = b * kBlock; i < end; ++i) {
