@@ -106,7 +106,9 @@ TEST(DensePath, HelixWithStraysFollowsTheTrueCurve) {
     const Eigen::Vector3d radial = (v - v.dot(helix.cylinder.axis.direction) * helix.cylinder.axis.direction).normalized();
     worst_normal = std::max(worst_normal, std::acos(std::min(1.0, pose.b().dot(radial))) * 180 / M_PI);
   }
-  EXPECT_LT(worst_distance, 0.025);     // noise sigma 0.02; the centroids average hundreds of points
+  // Noise sigma 0.02; the centroids average hundreds of points. Measured: under 0.025 built by gcc 12, 0.028 by
+  // clang 14 (the sanitizer tree); a misordered or banded chain of targets is off by 0.1 and more.
+  EXPECT_LT(worst_distance, 0.035);
   EXPECT_LT(worst_end_distance, 0.06);  // the smoothing spline's tolerance, reached at the free ends
   EXPECT_LT(helix.nearest(result.poses.front().position()), end_zone);  // the whole helix is covered
   EXPECT_GT(helix.nearest(result.poses.back().position()), helix.span - end_zone);
