@@ -74,6 +74,30 @@ void checkAsciiRows(std::ifstream& in, const std::string& path, std::size_t numb
                                      std::to_string(rows) + " data lines; expected one line per point");
 }
 
+// PCL's header parser reads on past DATA, line by line: it skips empty lines and '#' comments and parses
+// the first other line (trimmed) as header if it starts with a keyword. A binary body that reads as, say,
+// "\nCOLUMNS ..." is then taken as a second field list and corrupts memory (fuzz_pcd_reader, twice: first
+// with the keyword right after DATA, then after an empty line). `in` is at the body; it is left there.
+void refuseKeywordAfterData(std::ifstream& in, const std::string& path, std::size_t data_line) {
+  const std::streampos body = in.tellg();
+  std::size_t number = data_line;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const auto first = line.find_first_not_of(" \t\r\n\v\f");
+    if (first == std::string::npos) break;  // blank after trimming: PCL stops there
+    if (line[first] == '#') continue;
+    for (const char* keyword : {"COLUMNS", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"})
+      if (line.compare(first, std::strlen(keyword), keyword) == 0)
+        throw InputError(path, number, 1, std::string("binary data reads as the header keyword ") + keyword +
+                                              ", which PCL's reader would take as header; expected the binary body");
+    break;
+  }
+  in.clear();
+  in.seekg(body);
+}
+
 }  // namespace
 
 void checkPcdHeader(const std::string& path) {
@@ -139,23 +163,12 @@ void checkPcdHeader(const std::string& path) {
   if (data == "ascii") {
     checkAsciiRows(in, path, number, points, values);
   } else if (data == "binary") {
-    {  // PCL's header parser reads on past DATA: a body whose first bytes spell a keyword (the legacy
-       // COLUMNS, or FIELDS) is parsed as a second field list and corrupts memory (fuzz_pcd_reader).
-      const std::streampos body = in.tellg();
-      char head[8] = {};
-      in.read(head, sizeof head);
-      const std::string start(head, static_cast<std::size_t>(in.gcount()));
-      in.clear();
-      in.seekg(body);
-      for (const char* keyword : {"COLUMNS", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "POINTS", "DATA"})
-        if (start.rfind(keyword, 0) == 0)
-          throw InputError(path, number + 1, 1, std::string("binary data starts with the header keyword ") + keyword +
-                                                    ", which PCL's reader would take as header; expected the binary body");
-    }
+    refuseKeywordAfterData(in, path, number);
     const std::uint64_t have = remainingBytes(in, path);
     if (have < expected)
       throw InputError(path, 0, 0, "truncated binary PCD: header says " + std::to_string(points) + " points (" + std::to_string(expected) + " bytes), file has " + std::to_string(have) + "; expected the whole data block");
   } else if (data == "binary_compressed") {
+    refuseKeywordAfterData(in, path, number);
     std::uint32_t sizes[2] = {0, 0};
     const std::uint64_t have = remainingBytes(in, path);
     if (have < 8 || !in.read(reinterpret_cast<char*>(sizes), 8))

@@ -174,7 +174,7 @@ TEST_F(PclPointReader, BinaryBodyStartingWithAHeaderKeywordIsAnErrorNotACrash) {
     readPoints(path, with_attributes);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":12: column 1: binary data starts with the header keyword COLUMNS"),
+    EXPECT_NE(std::string(e.what()).find(":12: column 1: binary data reads as the header keyword COLUMNS"),
               std::string::npos) << e.what();
   }
   EXPECT_NO_FATAL_FAILURE({
@@ -183,6 +183,22 @@ TEST_F(PclPointReader, BinaryBodyStartingWithAHeaderKeywordIsAnErrorNotACrash) {
     } catch (const InputError&) {
     }
   });
+}
+
+// The same after an empty line (PCL skips it and still parses the COLUMNS line): fuzz_pcd_reader found it
+// (ASan allocation-size-too-big in PCL's PCDReader), after the first fix looked only at the first bytes.
+TEST_F(PclPointReader, BinaryBodyWithAHeaderKeywordAfterAnEmptyLineIsAnErrorNotACrash) {
+  const std::string path = std::string(SPACECURVE_SAMPLES_DIR) +
+                           "/../tests/fuzz/corpus/pcd_reader/regress_binary_body_blank_line_then_columns.pcd";
+  ReadOptions with_attributes;
+  with_attributes.attributes = true;
+  try {
+    readPoints(path, with_attributes);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":13: column 1: binary data reads as the header keyword COLUMNS"),
+              std::string::npos) << e.what();
+  }
 }
 
 }  // namespace spacecurve::io
