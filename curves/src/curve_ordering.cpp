@@ -32,25 +32,6 @@ struct Edge {
   Id a, b;  // vertex ids
 };
 
-// Union-find over vertex ids with path halving (the forest, not the roots, is what the callers use).
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), Id{0}); }
-  Id find(Id i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
-  bool join(Id a, Id b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent_[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-
- private:
-  std::vector<Id> parent_;
-};
 
 // The points in vertex order and the caller's index of each vertex.
 struct Renumbered {
@@ -114,7 +95,7 @@ std::vector<Edge> spanningForest(const Renumbered& r, int k) {
                 [&](const Edge& x, const Edge& y) { return callers(x) < callers(y); });
     i = j;
   }
-  UnionFind sets(n);
+  BasicDisjointSets<Id> sets(n);
   std::vector<Edge> forest;
   forest.reserve(n - 1);
   for (const Edge& e : edges) {
@@ -210,7 +191,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   // Separate curves: components of the forest without its too-long edges.
   std::vector<Edge> kept;
   kept.reserve(forest.size());
-  UnionFind sets(n);
+  BasicDisjointSets<Id> sets(n);
   for (const Edge& e : forest) {
     if (e.length > config.max_gap * typical) continue;
     sets.join(e.a, e.b);

@@ -160,45 +160,42 @@ TEST(PclSample, ReadsTheMugSceneAndCountsItsHoles) {
 
 }  // namespace
 
-// Found by fuzz_pcd_reader (corpus/pcd_reader/regress_binary_body_starts_with_columns.pcd): PCL's header parser
-// reads on past "DATA binary", so a body starting with the legacy keyword COLUMNS became a second field list
-// and PCDReader::read crashed (SIGSEGV; allocation-size-too-big under ASan). With the same byte changed
-// ("XOLUMNS") PCL reads the file; the header check now refuses the keyword first. `convert` reads through
-// PCL (attributes), the planner through the memory-mapped path: both must give an error or points, no crash.
-TEST_F(PclPointReader, BinaryBodyStartingWithAHeaderKeywordIsAnErrorNotACrash) {
-  const std::string path =
-      std::string(SPACECURVE_SAMPLES_DIR) + "/../tests/fuzz/corpus/pcd_reader/regress_binary_body_starts_with_columns.pcd";
+namespace {
+
+// A fuzz regression input that PCL's header parser would read past DATA into a second field list: through
+// PCL (attributes, as `convert` reads) one error line naming `expected`; through the memory-mapped path (the
+// planner) an error or points, never a crash.
+void expectHeaderKeywordRefused(const std::string& name, const std::string& expected) {
+  const std::string path = std::string(SPACECURVE_SAMPLES_DIR) + "/../tests/fuzz/corpus/pcd_reader/" + name;
   ReadOptions with_attributes;
   with_attributes.attributes = true;
   try {
     readPoints(path, with_attributes);
-    FAIL() << "expected an InputError";
+    ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":12: column 1: binary data reads as the header keyword COLUMNS"),
-              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
   }
-  EXPECT_NO_FATAL_FAILURE({
-    try {
-      readPoints(path);
-    } catch (const InputError&) {
-    }
-  });
+  try {
+    readPoints(path);
+  } catch (const InputError&) {
+  }
 }
 
-// The same after an empty line (PCL skips it and still parses the COLUMNS line): fuzz_pcd_reader found it
-// (ASan allocation-size-too-big in PCL's PCDReader), after the first fix looked only at the first bytes.
+}  // namespace
+
+// Found by fuzz_pcd_reader: a body starting with the legacy keyword COLUMNS became a second field list and
+// PCDReader::read crashed (SIGSEGV; allocation-size-too-big under ASan). With the byte changed ("XOLUMNS")
+// PCL reads the file; the header check refuses the keyword first.
+TEST_F(PclPointReader, BinaryBodyStartingWithAHeaderKeywordIsAnErrorNotACrash) {
+  expectHeaderKeywordRefused("regress_binary_body_starts_with_columns.pcd",
+                             ":12: column 1: binary data reads as the header keyword COLUMNS");
+}
+
+// The same after an empty line, which PCL skips: found by fuzz_pcd_reader after the first fix, which looked
+// only at the body's first bytes.
 TEST_F(PclPointReader, BinaryBodyWithAHeaderKeywordAfterAnEmptyLineIsAnErrorNotACrash) {
-  const std::string path = std::string(SPACECURVE_SAMPLES_DIR) +
-                           "/../tests/fuzz/corpus/pcd_reader/regress_binary_body_blank_line_then_columns.pcd";
-  ReadOptions with_attributes;
-  with_attributes.attributes = true;
-  try {
-    readPoints(path, with_attributes);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":13: column 1: binary data reads as the header keyword COLUMNS"),
-              std::string::npos) << e.what();
-  }
+  expectHeaderKeywordRefused("regress_binary_body_blank_line_then_columns.pcd",
+                             ":13: column 1: binary data reads as the header keyword COLUMNS");
 }
 
 }  // namespace spacecurve::io

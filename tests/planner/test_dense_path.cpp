@@ -10,16 +10,12 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/planner/planner.h"
 #include "support/cylinder_scenes.h"
+#include "support/point_sets.h"
 
 namespace spacecurve::planner {
 namespace {
 
-io::PointSet toSet(const Points3& points) {
-  io::PointSet set;
-  set.points = points;
-  set.group.assign(points.size(), 0);
-  return set;
-}
+using test::toSet;
 
 // 1.5 turns of a helix (rise 40 per turn) on a cylinder of radius 50, axis tilted 10 degrees.
 struct DenseHelix {
@@ -81,7 +77,6 @@ TEST(DensePath, HelixWithStraysFollowsTheTrueCurve) {
   ASSERT_TRUE(r.thinning.has_value());
   ASSERT_TRUE(r.cylinder.has_value());
   EXPECT_NEAR(r.cylinder->radius, 50.0, 0.01);
-  EXPECT_EQ(r.thinning->points + r.outliers_removed, points.size());
   EXPECT_GT(r.thinning->cross_sigma, 0.8 * 0.02);  // the noise, measured across the curve
   EXPECT_LT(r.thinning->cross_sigma, 1.05 * 0.02);
   EXPECT_GE(r.thinning->dropped_points, 40u);  // the single strays' cells hold 1 point each

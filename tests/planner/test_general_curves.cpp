@@ -10,16 +10,12 @@
 #include "spacecurve/io/point_reader.h"
 #include "spacecurve/planner/planner.h"
 #include "support/cylinder_scenes.h"
+#include "support/point_sets.h"
 
 namespace spacecurve::planner {
 namespace {
 
-io::PointSet toSet(const Points3& points) {
-  io::PointSet set;
-  set.points = points;
-  set.group.assign(points.size(), 0);
-  return set;
-}
+using test::toSet;
 
 // An analytic curve c(t) and its derivative; nearest(p) finds the parameter of the closest point by Newton
 // from a guess.

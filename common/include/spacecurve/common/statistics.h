@@ -3,6 +3,7 @@
 /// \brief Small robust statistics shared by the filters, the fits and the ordering.
 
 #include <algorithm>
+#include <cstdint>
 #include <cstddef>
 #include <numeric>
 #include <vector>
@@ -25,15 +26,16 @@ inline double median(std::vector<double> values) {
 ///   sets.join(1, 4);
 ///   // sets.find(4) == 1, sets.find(0) == 0
 /// \endcode
-class DisjointSets {
+template <class Index = std::size_t>
+class BasicDisjointSets {
  public:
-  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t find(std::size_t i) {
+  explicit BasicDisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), Index{0}); }
+  Index find(Index i) {
     while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
     return i;
   }
   /// Joins the sets of `a` and `b`; false if they were one already.
-  bool join(std::size_t a, std::size_t b) {
+  bool join(Index a, Index b) {
     a = find(a);
     b = find(b);
     if (a == b) return false;
@@ -42,7 +44,9 @@ class DisjointSets {
   }
 
  private:
-  std::vector<std::size_t> parent_;
+  std::vector<Index> parent_;
 };
+/// Indices of any size; `BasicDisjointSets<std::uint32_t>` halves the memory over millions of vertices.
+using DisjointSets = BasicDisjointSets<>;
 
 }  // namespace spacecurve
