@@ -146,7 +146,8 @@ bool asciiRow(std::string_view line, const Axis (&axes)[3], const std::vector<Fi
   return k == tokens && done == 3;
 }
 
-// The first out.size() non-blank lines from `pos` on as ascii rows (blank lines skipped, as PCL does):
+// The first out.size() non-empty lines from `pos` on as ascii rows (empty lines skipped, as PCL does; a
+// line of white space, "\r" alone included, is a row of zeros to PCL and irregular here, as in the checked path):
 // the body cut into chunks at line ends, threads count each chunk's non-blank lines, the counts give each
 // chunk its first row (a prefix sum), threads parse their chunks. False if a row is irregular (a comment,
 // the wrong number of values) or rows are missing: the caller leaves the file to the checked PCL path.
@@ -159,11 +160,16 @@ bool parseAscii(std::string_view text, std::size_t pos, const Axis (&axes)[3], c
     while (first < line.size() && blank(line[first])) ++first;
     return first;
   };
+  // forEachLine drops a line's final '\r': an empty view followed by one was the line "\r".
+  const char* const text_end = text.data() + text.size();
+  const auto empty = [text_end](std::string_view line) {
+    return line.empty() && !(line.data() < text_end && *line.data() == '\r');
+  };
   std::vector<std::size_t> slot(chunks.size() + 1, 0);
   parallelTasks(chunks.size(), 0, [&](std::size_t c) {
     std::size_t rows = 0;
     forEachLine(text, chunks[c].begin, chunks[c].end, 0, [&](std::string_view line, std::size_t) {
-      rows += firstNonBlank(line) < line.size();
+      rows += !empty(line);
       return true;
     });
     slot[c + 1] = rows;
@@ -175,10 +181,10 @@ bool parseAscii(std::string_view text, std::size_t pos, const Axis (&axes)[3], c
     std::size_t row = slot[c];
     if (row >= n) return;
     forEachLine(text, chunks[c].begin, chunks[c].end, 0, [&](std::string_view line, std::size_t) {
-      const std::size_t first = firstNonBlank(line);
-      if (first == line.size()) return true;
+      if (empty(line)) return true;
       if (row == n) return false;  // past the last point: not read, as PCL does
-      if (line[first] == '#' || !asciiRow(line.substr(first), axes, fields, tokens, out[row])) {
+      const std::size_t first = firstNonBlank(line);
+      if (first == line.size() || line[first] == '#' || !asciiRow(line.substr(first), axes, fields, tokens, out[row])) {
         bad = true;
         return false;
       }

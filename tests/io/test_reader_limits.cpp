@@ -139,6 +139,35 @@ TEST_F(ReaderLimits, AsciiPcdValuesFollowTheTextReadersGrammarAndMessages) {
   EXPECT_EQ(readPoints(path).points[3].x(), 1e-50);
 }
 
+// A line of white space (or "\r" alone) in an ASCII body is a point of zeros to PCL's reader: both of our
+// paths refuse it at its line, while a truly empty line is skipped by both (fuzz_ascii_pcd found the fast
+// reader skipping "  " that the checked path refused).
+TEST_F(ReaderLimits, AsciiPcdRowsOfWhiteSpaceAreRefusedByBothPathsEmptyRowsSkipped) {
+  const std::string head = header("x y z", "4 4 4", "F F F", "1 1 1", "2", "ascii");
+  ReadOptions attributes;  // the checked PCL path (convert)
+  attributes.attributes = true;
+  for (const std::string blank : {"  ", "\t", "\r", " \r"}) {
+    SCOPED_TRACE(::testing::PrintToString(blank));
+    const std::string path = (dir_ / "w.pcd").string();
+    std::ofstream(path, std::ios::binary) << head << "1 2 3\n" << blank << "\n4 5 6\n";
+    for (const ReadOptions& options : {ReadOptions{}, attributes}) {
+      try {
+        readPoints(path, options);
+        ADD_FAILURE() << "read a row of white space";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("w.pcd:11: data row has 0 values; expected 3"), std::string::npos) << e.what();
+      }
+    }
+  }
+  const std::string path = (dir_ / "e.pcd").string();
+  std::ofstream(path, std::ios::binary) << head << "\n1 2 3\r\n\n4 5 6\r\n";
+  for (const ReadOptions& options : {ReadOptions{}, attributes}) {
+    const PointSet set = readPoints(path, options);
+    ASSERT_EQ(set.points.size(), 2u);
+    EXPECT_EQ(set.points[1].z(), 6.0);
+  }
+}
+
 // More than 1000 comment lines before the header read as "no DATA line".
 TEST_F(ReaderLimits, ManyCommentLinesInAPcdHeaderAreFine) {
   std::string comments;
