@@ -14,6 +14,7 @@
 #include "spacecurve/io/point_reader.h"
 #include "spacecurve/planner/report_json.h"
 #include "text_lists.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::tools {
 namespace {
@@ -36,7 +37,7 @@ void parsePlanes(FitCylinderOptions& o) {
       used = 0;
     }
     if (used != o.remove_planes.size() || n < 0 || n > 10)
-      throw ConfigError("--remove-planes: '" + o.remove_planes + "' is not auto or a count; expected auto or 0-10");
+      throw ConfigError("--remove-planes: " + echoed(o.remove_planes) + " is not auto or a count; expected auto or 0-10");
     o.planes = fitting::PlaneRemovalConfig{};
     o.planes.max_planes = n;
   }

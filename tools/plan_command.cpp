@@ -24,6 +24,7 @@
 #include "spacecurve/io/pose_writer.h"
 #include "spacecurve/io/signal_cleanup.h"
 #include "spacecurve/planner/report_json.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::tools {
 namespace {
@@ -33,7 +34,7 @@ double parseSmoothing(const std::string& text) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value) || value < 0.0)
-    throw ConfigError("--smoothing '" + text.substr(0, 40) + "': expected auto, 0 or a finite distance >= 0");
+    throw ConfigError("--smoothing " + echoed(text) + ": expected auto, 0 or a finite distance >= 0");
   return value;
 }
 

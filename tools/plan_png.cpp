@@ -11,6 +11,7 @@
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/pose_csv.h"
 #include "spacecurve/io/signal_cleanup.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::tools {
 namespace fs = std::filesystem;
@@ -27,7 +28,7 @@ void checkPlanPng(PlanPngOptions& o, const std::vector<std::string>& inputs, con
   taken.insert(taken.end(), outputs.begin(), outputs.end());
   io::checkOutputPath(o.png, taken);
   if (o.png.size() < 4 || o.png.compare(o.png.size() - 4, 4, ".png") != 0)
-    throw ConfigError("--png: '" + o.png + "' is not a .png file; expected a file name ending in .png");
+    throw ConfigError("--png: " + echoed(o.png) + " is not a .png file; expected a file name ending in .png");
 }
 
 void writePlanPng(const PlanPngOptions& o, const std::string& input, const std::string& columns,

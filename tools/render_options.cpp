@@ -5,6 +5,7 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/pose_csv.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::tools {
 
@@ -58,7 +59,7 @@ void checkRenderCommand(RenderCommandOptions& o) {
   finishRenderOptions(o.render);
   io::checkOutputPath(o.output, {o.input, o.poses});
   if (o.output.size() < 4 || o.output.compare(o.output.size() - 4, 4, ".png") != 0)
-    throw ConfigError("-o: '" + o.output + "' is not a .png file; expected a file name ending in .png");
+    throw ConfigError("-o: " + echoed(o.output) + " is not a .png file; expected a file name ending in .png");
 }
 
 std::vector<std::string> renderCommandArguments(const RenderCommandOptions& o) {

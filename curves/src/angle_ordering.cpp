@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::curves {
 
@@ -14,7 +15,7 @@ Closure parseClosure(const std::string& text) {
   if (text == "auto") return Closure::kAuto;
   if (text == "yes") return Closure::kClosed;
   if (text == "no") return Closure::kOpen;
-  throw ConfigError("closed '" + text + "': expected auto, yes or no");
+  throw ConfigError("closed " + echoed(text) + ": expected auto, yes or no");
 }
 
 double angleAbout(const Axis& axis, const Eigen::Vector3d& p) {

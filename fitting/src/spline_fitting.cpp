@@ -10,6 +10,7 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/parallel.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::fitting {
 namespace {
@@ -510,7 +511,7 @@ SmoothedTargets smoothForNoise(const Points3& points, double sigma, bool closed,
 EndCondition parseEndCondition(const std::string& name) {
   if (name == "not-a-knot") return EndCondition::kNotAKnot;
   if (name == "natural") return EndCondition::kNatural;
-  throw ConfigError("end condition '" + name + "': expected not-a-knot or natural");
+  throw ConfigError("end condition " + echoed(name) + ": expected not-a-knot or natural");
 }
 
 const char* toString(EndCondition e) { return e == EndCondition::kNatural ? "natural" : "not-a-knot"; }
@@ -529,7 +530,7 @@ Parameterization parseParameterization(const std::string& name) {
   if (name == "centripetal") return Parameterization::kCentripetal;
   if (name == "chord") return Parameterization::kChordLength;
   if (name == "uniform") return Parameterization::kUniform;
-  throw ConfigError("parameterization '" + name + "': expected centripetal, chord or uniform");
+  throw ConfigError("parameterization " + echoed(name) + ": expected centripetal, chord or uniform");
 }
 
 const char* toString(Parameterization p) {

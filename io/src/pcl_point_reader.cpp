@@ -15,6 +15,7 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/point_reader.h"
 #include "pcl_io.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::io::detail {
 namespace {
@@ -29,10 +30,10 @@ FieldView findField(const pcl::PCLPointCloud2& blob, const std::string& name, co
   for (const auto& f : blob.fields) {
     if (f.name != name) continue;
     if (f.datatype != pcl::PCLPointField::FLOAT32 && f.datatype != pcl::PCLPointField::FLOAT64)
-      throw InputError(path, 0, 0, "field '" + name + "' is not float or double; expected floating x,y,z");
+      throw InputError(path, 0, 0, "field " + echoed(name) + " is not float or double; expected floating x,y,z");
     return {f.offset, f.datatype};
   }
-  throw InputError(path, 0, 0, "has no field '" + name + "'; expected fields x, y and z");
+  throw InputError(path, 0, 0, "has no field " + echoed(name) + "; expected fields x, y and z");
 }
 
 double readValue(const std::uint8_t* at, std::uint8_t datatype) {

@@ -19,6 +19,7 @@
 #include "float_text.h"
 #include "pcl_io.h"
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::io::detail {
 namespace {
@@ -36,7 +37,7 @@ PointTable fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path) {
   table.source = path;
   for (const auto& f : blob.fields) {
     if (f.datatype < pcl::PCLPointField::INT8 || f.datatype > pcl::PCLPointField::FLOAT64)
-      throw InputError(path, 0, 0, "field '" + f.name + "' has a type PCL does not know; expected I, U or F of 1-8 bytes");
+      throw InputError(path, 0, 0, "field " + echoed(f.name) + " has a type PCL does not know; expected I, U or F of 1-8 bytes");
     table.fields.push_back({f.name, static_cast<Type>(f.datatype), std::max<std::uint32_t>(f.count, 1), f.offset});
   }
   for (const char* axis : {"x", "y", "z"}) {
@@ -53,7 +54,7 @@ PointTable fromBlob(const pcl::PCLPointCloud2& blob, const std::string& path) {
     throw InputError(path, 0, 0, "data is shorter than its header says; expected " + std::to_string(table.size()) + " points");
   for (const auto& f : table.fields)
     if (f.offset + sizeOf(f.type) * f.count > table.point_step)
-      throw InputError(path, 0, 0, "field '" + f.name + "' lies outside its point; expected consistent SIZE and COUNT");
+      throw InputError(path, 0, 0, "field " + echoed(f.name) + " lies outside its point; expected consistent SIZE and COUNT");
   table.data.assign(blob.data.begin(), blob.data.begin() + static_cast<std::ptrdiff_t>(bytes));
   return table;
 }

@@ -16,6 +16,7 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/input_file.h"
 #include "mapped_file.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::io {
 namespace {
@@ -71,7 +72,7 @@ PointSet readPoints(const std::string& path, const ReadOptions& options) {
   }
   if (ext == ".pcd" || ext == ".ply") return readPclPoints(path, options);
   throw InputError(path, 0, 0,
-                   "unknown extension '" + ext + "'; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
+                   "unknown extension " + echoed(ext) + "; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
 }
 
 }  // namespace spacecurve::io

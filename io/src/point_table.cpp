@@ -16,6 +16,7 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/pose_csv.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::io {
 namespace {
@@ -134,7 +135,7 @@ PointTable readPointTable(const std::string& path, const ReadOptions& options) {
 std::vector<std::string> writePointTable(const PointTable& table, const std::string& path, const WriteOptions& options) {
   const std::string ext = extensionOf(path);
   if (!isPointFileExtension(path))
-    throw OutputError(path + ": unknown extension '" + ext + "'; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
+    throw OutputError(path + ": unknown extension " + echoed(ext) + "; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
   std::vector<std::string> lost;
   const bool binary = ext == ".pcd" || ext == ".ply";
   const PointTable stored = binary && table.from_text ? narrowed(table, path) : PointTable{};

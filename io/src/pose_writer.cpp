@@ -86,7 +86,7 @@ void ExportConfig::validate() const {
   if (!std::isfinite(frame_length) || frame_length < 0.0)
     throw ConfigError("frame length: expected a number >= 0");
   if (program_name.empty() || !std::isalpha(static_cast<unsigned char>(program_name[0])))
-    throw ConfigError("program name '" + program_name + "': expected a name starting with a letter");
+    throw ConfigError("program name " + echoed(program_name) + ": expected a name starting with a letter");
 }
 
 void writePoses(std::ostream& out, const poses::ToolPath& path, const ExportConfig& config) {

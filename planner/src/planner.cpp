@@ -9,13 +9,14 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/parallel.h"
 #include "spacecurve/planner/plan_stages.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::planner {
 
 Method parseMethod(const std::string& name) {
   if (name == "paper") return Method::kPaper;
   if (name == "robust") return Method::kRobust;
-  throw ConfigError("method '" + name + "': expected robust or paper");
+  throw ConfigError("method " + echoed(name) + ": expected robust or paper");
 }
 
 const char* toString(Method m) { return m == Method::kPaper ? "paper" : "robust"; }
@@ -24,7 +25,7 @@ NormalKind parseNormalKind(const std::string& name) {
   if (name == "z-axis") return NormalKind::kZAxis;
   if (name == "cylinder") return NormalKind::kCylinder;
   if (name == "surface") return NormalKind::kSurface;
-  throw ConfigError("normal '" + name + "': expected z-axis, cylinder or surface");
+  throw ConfigError("normal " + echoed(name) + ": expected z-axis, cylinder or surface");
 }
 
 const char* toString(NormalKind k) {
@@ -34,7 +35,7 @@ const char* toString(NormalKind k) {
 OrderMethod parseOrderMethod(const std::string& name) {
   if (name == "general") return OrderMethod::kGeneral;
   if (name == "angle") return OrderMethod::kAngle;
-  throw ConfigError("order '" + name + "': expected general or angle");
+  throw ConfigError("order " + echoed(name) + ": expected general or angle");
 }
 
 const char* toString(OrderMethod m) { return m == OrderMethod::kAngle ? "angle" : "general"; }

@@ -6,13 +6,14 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/poses/frame.h"
 #include "spacecurve/poses/tangent.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::poses {
 
 TangentMethod parseTangentMethod(const std::string& name) {
   if (name == "analytic") return TangentMethod::kAnalytic;
   if (name == "difference") return TangentMethod::kForwardDifference;
-  throw ConfigError("tangent '" + name + "': expected analytic or difference");
+  throw ConfigError("tangent " + echoed(name) + ": expected analytic or difference");
 }
 
 const char* toString(TangentMethod m) { return m == TangentMethod::kAnalytic ? "analytic" : "forward-difference"; }

@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::poses {
 
 ToolZ parseToolZ(const std::string& name) {
   if (name == "outward") return ToolZ::kOutward;
   if (name == "inward") return ToolZ::kInward;
-  throw ConfigError("--tool-z: unknown direction '" + name + "'; expected inward or outward");
+  throw ConfigError("--tool-z: unknown direction " + echoed(name) + "; expected inward or outward");
 }
 
 const char* toString(ToolZ tool_z) { return tool_z == ToolZ::kInward ? "inward" : "outward"; }

@@ -1,13 +1,14 @@
 #include "spacecurve/poses/units.h"
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::poses {
 
 LengthUnit parseLengthUnit(const std::string& name) {
   if (name == "mm") return LengthUnit::kMillimetre;
   if (name == "m") return LengthUnit::kMetre;
-  throw ConfigError("--units: unknown unit '" + name + "'; expected mm or m");
+  throw ConfigError("--units: unknown unit " + echoed(name) + "; expected mm or m");
 }
 
 const char* toString(LengthUnit unit) { return unit == LengthUnit::kMetre ? "m" : "mm"; }

@@ -14,6 +14,7 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/signal_cleanup.h"
+#include "spacecurve/common/message_text.h"
 
 namespace spacecurve::render::detail {
 namespace {
@@ -86,7 +87,7 @@ ScopedDisplay::ScopedDisplay() {
   ::close(pipe_fds[0]);
   if (number.empty()) {
     stop(pid);
-    throw OutputError(std::string(had_previous_ && !previous_.empty() ? "X display '" + previous_ + "' cannot be opened"
+    throw OutputError(std::string(had_previous_ && !previous_.empty() ? "X display " + echoed(previous_) + " cannot be opened"
                                                                       : "no X display ($DISPLAY is not set)") +
                       " and Xvfb could not be started; expected a display or the package xvfb installed "
                       "(scripts/install-deps.sh)");

@@ -8,8 +8,12 @@
 #include <gtest/gtest.h>
 
 #include "cli_app.h"
+#include "cylinder_options.h"
 #include "error_line.h"
 #include "option_checks.h"
+#include "plan_command.h"
+#include "render_options.h"
+#include "spacecurve/common/error.h"
 
 namespace spacecurve::tools {
 namespace {
@@ -121,6 +125,46 @@ TEST(OptionChecks, EmptyValuesAreRefusedAndLongOnesCut) {
   const std::string message = parseError({"plan", "in.csv", "--step", long_value + "x"});
   EXPECT_LT(message.size(), 150u) << message;
   EXPECT_NE(message.find("(100001 bytes) is not a decimal number"), std::string::npos) << message;
+}
+
+// Every option that takes a value, given control bytes, a newline or 1,000 characters: the line the program
+// prints (parse error, or the command's own checks before any work) is one line of at most 600 characters
+// with the bytes shown as escapes (fuzz_options found `--png $'g\n'` echoed raw, a two-line message).
+TEST(OptionChecks, EveryOptionEchoesAHostileValueOnOneShortLine) {
+  const std::vector<std::string> values = {"g\n", "a\nb.png", std::string("\x01\x7f\xff"), std::string(1000, 'w') + "\n"};
+  std::size_t checked = 0;
+  auto probe = makeCliApp();
+  for (CLI::App* command : probe->app.get_subcommands({}))
+    for (const CLI::Option* opt : command->get_options()) {
+      if (opt->get_expected_min() == 0 || opt->get_lnames().empty() || opt->get_lnames().front() == "config") continue;
+      for (const std::string& value : values) {
+        SCOPED_TRACE(command->get_name() + " --" + opt->get_lnames().front() + " " + ::testing::PrintToString(value.substr(0, 20)));
+        auto cli = makeCliApp();
+        std::vector<std::string> argv = {"spacecurve", command->get_name(), "in.csv"};
+        if (command->get_name() == "convert") argv.emplace_back("out.pcd");
+        if (command->get_name() == "render") argv.insert(argv.end(), {"-o", "p.png"});
+        argv.push_back("--" + opt->get_lnames().front() + "=" + value);
+        std::vector<char*> pointers;
+        for (auto& a : argv) pointers.push_back(a.data());
+        std::string line;
+        try {
+          cli->app.parse(static_cast<int>(pointers.size()), pointers.data());
+          if (cli->plan->parsed()) checkPlanOptions(cli->plan_options);
+          if (cli->fit->parsed()) finishCylinderOptions(cli->fit_options.cylinder);
+          if (cli->render->parsed()) checkRenderCommand(cli->render_options);
+        } catch (const CLI::ParseError& e) {
+          line = parseErrorLine(e, cli->app);
+        } catch (const Error& e) {
+          line = e.what();
+        }
+        if (line.empty()) continue;  // taken (a file name, say): read later, and echoed there
+        ++checked;
+        EXPECT_EQ(line.find('\n'), std::string::npos) << line;
+        EXPECT_LE(line.size(), 600u) << line;
+        for (const char c : line) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) << line;
+      }
+    }
+  EXPECT_GT(checked, 100u);  // most options refuse most of these values
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 // it is the option's fault, of sane length; or success with a finite value. Nothing else (no other
 // exception, no crash). --config is left out: its value is a file to read.
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -20,6 +22,7 @@ namespace {
 using spacecurve::tools::CliApp;
 
 void checkMessage(const std::string& message) {
+  if (std::getenv("FUZZ_SHOW")) std::fprintf(stderr, "[%s]\n", message.c_str());  // FUZZ_SHOW=1: print each line
   if (message.empty() || message.size() > 600 || message.find('\n') != std::string::npos) __builtin_trap();
 }
 
