@@ -20,11 +20,10 @@ declare -A samples=([text_reader]="$root/samples/seed_table1.tsv" [pcd_reader]="
 # The mug scan (test data outside the repository, used where present) is 1.7 MB; inputs are cut to max_len,
 # so it seeds a truncated compressed PCD.
 declare -A max_len=([text_reader]=16384 [pcd_reader]=16384 [ply_reader]=16384 [planner]=2048 [ascii_pcd]=4096 [options]=4096)
-# The planner's kinked-curve inputs take up to ~15 s under ASan+UBSan on a loaded machine (0.7 s in Release);
-# one 228-byte input found on 2026-12-17 asks the sampling for 1,005,300 poses (a 10^6-part interval, within
-# kMaxPoses): 15 s in Release, 126 s under the sanitizers at load 3. Real work, not a hang: the limit is 180 s
-# (the whole run stays within the outer timeout of 3 x SECONDS + 60).
-declare -A timeout=([text_reader]=10 [pcd_reader]=10 [ply_reader]=10 [planner]=180 [ascii_pcd]=10 [options]=10)
+# The planner's kinked-curve inputs take up to ~15 s under ASan+UBSan on a loaded machine (0.7 s in Release).
+# (A 228-byte input of 2026-12-17 that asked 10^6 parts of one interval, 126 s under the sanitizers, was an
+# arc-length defect at a near-cusp, fixed: corpus/planner/regress_cusp_arc_length, 0.2 s in Release.)
+declare -A timeout=([text_reader]=10 [pcd_reader]=10 [ply_reader]=10 [planner]=30 [ascii_pcd]=10 [options]=10)
 failed=0
 summary=()
 for target in text_reader pcd_reader ply_reader planner ascii_pcd options; do

@@ -74,7 +74,14 @@ std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfi
     if (config.chord_tolerance > 0.0) {
       double kappa = 0.0;
       for (int k = 0; k <= 16; ++k) kappa = std::max(kappa, spline.curvature(i, k / 16.0));
-      if (kappa > 0.0) parts[i] = std::max(parts[i], capped(length / std::sqrt(8.0 * config.chord_tolerance / kappa)));
+      // The sagitta kappa h^2 / 8 <= tolerance of a chord h; but no chord of arc h strays more than h / 2 from
+      // its arc, so a near-cusp (kappa -> infinity over a tiny stretch) needs at most length / (2 tolerance)
+      // parts to start from: the rounds below refine where the chords are still too far (a kink of a fuzzed
+      // input asked 10^6 parts at once from its peak curvature).
+      if (kappa > 0.0) {
+        const double h = std::max(std::sqrt(8.0 * config.chord_tolerance / kappa), 2.0 * config.chord_tolerance);
+        parts[i] = std::max(parts[i], capped(length / h));
+      }
     }
     parts[i] = std::min(parts[i], 1000000);
   });

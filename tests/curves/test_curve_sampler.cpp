@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <pcl/point_cloud.h>
@@ -10,6 +12,7 @@
 #include "spacecurve/curves/curve_sampler.h"
 #include "spacecurve/fitting/spline_fitting.h"
 #include "spacecurve/fitting/spline_fitting_estimator.h"
+#include "spacecurve/io/point_reader.h"
 #include "support/curves_on_cylinder.h"
 
 namespace spacecurve::curves {
@@ -174,6 +177,87 @@ TEST(CurveSampler, StepAndChordToleranceHoldOnACircle) {
     EXPECT_LE(r - std::sqrt(r * r - chord * chord / 4), 0.005 + 1e-4);  // + the spline's own 1e-4 error
   }
   EXPECT_THROW(CurveSampler(SamplingConfig{0, 0.0, 0.0}), ConfigError);
+}
+
+// The semicubical parabola x = t^2, y = t^3 (t = 2u - 1) has a cusp at u = 1/2, where p' vanishes, and the
+// closed-form arc length s(t) = ((4 + 9 t^2)^{3/2} - 8) / 27 from t = 0. One Gauss-Legendre rule over the
+// segment integrated the speed's V badly, and sampling by arc length then skipped the cusp: a fuzzed
+// input asked 10^6 parts and still had a chord 0.016 off at a tolerance of 0.01 (13 s).
+CubicSpline3 cuspSegment(double lift) {
+  CubicSpline3::Segment s;
+  s.a = Eigen::Vector3d(1, -1, 0);
+  s.b = Eigen::Vector3d(-4, 6, lift);  // lift: a z component of p' that keeps the speed off zero
+  s.c = Eigen::Vector3d(4, -12, 0);
+  s.d = Eigen::Vector3d(0, 8, 0);
+  return CubicSpline3({0.0, 1.0}, {s}, false);
+}
+
+double cuspArc(double u) {  // from u = 0 (t = -1), by the closed form on each side of the cusp
+  const auto from_cusp = [](double t) { return (std::pow(4 + 9 * t * t, 1.5) - 8) / 27; };
+  const double t = 2 * u - 1;
+  return t <= 0 ? from_cusp(1.0) - from_cusp(-t) : from_cusp(1.0) + from_cusp(t);
+}
+
+TEST(CubicSpline3, ArcLengthIsExactThroughACusp) {
+  const CubicSpline3 spline = cuspSegment(0.0);
+  // 8 points a piece: 4e-11 relative here; one rule over the segment was off by 0.022.
+  EXPECT_NEAR(spline.arcLength(0), 2 * (std::pow(13.0, 1.5) - 8) / 27, 2e-10);
+  double previous = 0.0;
+  for (int k = 1; k <= 200; ++k) {
+    const double u = k / 200.0, s = spline.arcLength(0, u);
+    EXPECT_NEAR(s, cuspArc(u), 2e-10) << u;
+    EXPECT_GT(s, previous) << u;  // increasing
+    previous = s;
+  }
+  // A near-cusp (|p'| >= 1e-6): against a composite Simpson rule of 2 x 10^5 panels.
+  const CubicSpline3 near = cuspSegment(1e-6);
+  double simpson = 0.0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double u0 = static_cast<double>(k) / n, u1 = static_cast<double>(k + 1) / n;
+    simpson += (u1 - u0) / 6 *
+               (near.derivative(0, u0).norm() + 4 * near.derivative(0, 0.5 * (u0 + u1)).norm() + near.derivative(0, u1).norm());
+  }
+  EXPECT_NEAR(near.arcLength(0), simpson, 1e-9);
+}
+
+// Every segment of a spline through the bundled Table 1 targets in file order (near-duplicates make short
+// segments whose speed nearly vanishes) against a composite Simpson rule of 10^4 panels a segment. The
+// single rule was 1.5e-6 mm short over the plan's 457 mm.
+TEST(CubicSpline3, ArcLengthAgreesWithAFineSimpsonRuleOnEverySegmentOfTable1) {
+  const Points3 targets = io::readPoints(std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv").points;
+  const CubicSpline3 spline = fitting::interpolateSpline(targets, {fitting::Parameterization::kCentripetal, false});
+  ASSERT_EQ(spline.segmentCount(), targets.size() - 1);
+  for (std::size_t i = 0; i < spline.segmentCount(); ++i) {
+    const int n = 10000;
+    double simpson = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double u0 = static_cast<double>(k) / n, u1 = static_cast<double>(k + 1) / n;
+      simpson += (u1 - u0) / 6 *
+                 (spline.derivative(i, u0).norm() + 4 * spline.derivative(i, 0.5 * (u0 + u1)).norm() + spline.derivative(i, u1).norm());
+    }
+    EXPECT_NEAR(spline.arcLength(i), simpson * spline.segmentSpan(i), 1e-9 * std::max(1.0, simpson)) << "segment " << i;
+  }
+}
+
+TEST(CurveSampler, EqualArcStepsAndTheChordToleranceHoldThroughACusp) {
+  const CubicSpline3 spline = cuspSegment(0.0);
+  SamplingConfig rules;
+  rules.subdivisions = 1;
+  rules.chord_tolerance = 0.001;
+  const std::vector<int> parts = partsPerSegment(spline, rules);
+  EXPECT_LT(parts[0], 2000);  // about length / sqrt(8 tol / kappa) away from the cusp, not 10^6
+  const auto samples = sampleParts(spline, parts, true);
+  EXPECT_LE(largestChordDeviation(spline, samples), 0.001);
+  const double step = spline.arcLength(0) / parts[0];
+  ASSERT_EQ(samples.size(), static_cast<std::size_t>(parts[0]) + 1);  // the open curve's end sample last
+  for (std::size_t j = 1; j < samples.size(); ++j) {
+    EXPECT_NEAR(samples[j].s - samples[j - 1].s, step, 1e-9);
+    if (j + 1 < samples.size()) {
+      EXPECT_NEAR(cuspArc(samples[j].u), samples[j].s, 2e-10);  // each sample sits where its s says
+    }
+    EXPECT_LE((samples[j].p - samples[j - 1].p).norm(), step + 1e-12);
+  }
 }
 
 }  // namespace

@@ -58,7 +58,12 @@ class CubicSpline3 {
 
   /// Curvature `|p' x p''| / |p'|^3` at local position `u` of segment `i` (0 where `p'` vanishes).
   double curvature(std::size_t i, double u) const;
-  /// Arc length of segment `i` from its start to local position `u` (8-point Gauss-Legendre).
+  /// \brief Arc length of segment `i` from its start to local position `u`.
+  /// \details Built once per segment: the segment is cut at the stationary points of the speed `|p'|` (the
+  /// roots of `p' . p''`) and then halved where an 8-point Gauss-Legendre rule and the rule on both halves
+  /// differ by more than 1e-13 of the segment's length; `arcLength` adds the panels before `u` and the rule on
+  /// the panel that holds it. A single rule over the segment was off by up to 1e-4 of a segment where the speed
+  /// nearly vanishes (a near-cusp), and sampling by arc length skipped the cusp.
   double arcLength(std::size_t i, double u = 1.0) const;
   /// Arc length of the whole curve.
   double length() const;
@@ -67,6 +72,11 @@ class CubicSpline3 {
   std::vector<double> knots_;
   std::vector<Segment> segments_;
   bool closed_ = false;
+  // The arc-length panels: those of segment i are [panel_begin_[i], panel_begin_[i + 1]) in panel_end_u_ (the
+  // local position where each ends) and panel_length_ (the arc length from the segment's start to its end).
+  std::vector<std::size_t> panel_begin_;
+  std::vector<double> panel_end_u_, panel_length_;
+  double gaussLegendre(std::size_t i, double u0, double u1) const;
 };
 
 }  // namespace spacecurve::curves
