@@ -122,6 +122,7 @@ spacecurve_test(test_cli
   cli/test_determinism.cpp
   cli/test_cli_dense.cpp cli/test_cli_pcl_io_module.cpp
   cli/test_option_checks.cpp
+  cli/test_parameter_flags.cpp
   cli/test_outputs_and_signals.cpp
   cli/test_cli_sharp_turns.cpp)
 add_dependencies(test_cli spacecurve_cli)

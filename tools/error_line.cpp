@@ -4,6 +4,7 @@
 #include <regex>
 #include <string_view>
 
+#include "parameter_flags.h"
 #include "spacecurve/common/message_text.h"
 
 namespace spacecurve::tools {
@@ -37,8 +38,9 @@ std::string lineWithExpectation(const std::string& message, const std::string& h
   return "spacecurve: " + withExpectation(message, hint);
 }
 
-std::string errorLine(const Error& error, const std::string& input, const std::vector<std::string>& outputs) {
-  const std::string what = error.what();
+std::string errorLine(const Error& error, const std::string& input, const std::vector<std::string>& outputs,
+                      const CLI::App* command) {
+  const std::string what = command ? withFlags(*command, error.what()) : std::string(error.what());
   const bool names_output = std::any_of(outputs.begin(), outputs.end(), [&](const std::string& o) { return startsWith(what, o + ":"); });
   if (dynamic_cast<const InputError*>(&error) != nullptr || dynamic_cast<const OutputError*>(&error) != nullptr ||
       startsWith(what, "--") || startsWith(what, input + ":") || names_output)

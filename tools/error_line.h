@@ -15,7 +15,9 @@ namespace spacecurve::tools {
 /// Input and output errors name their file already, option errors their option, and so does any message
 /// that starts with one of the command's files; the rest (the points could not be planned) are about the
 /// input, so it is named first.
-std::string errorLine(const Error& error, const std::string& input, const std::vector<std::string>& outputs = {});
+/// `command` (the subcommand that ran, if known) shows the library's backquoted parameters as its options.
+std::string errorLine(const Error& error, const std::string& input, const std::vector<std::string>& outputs = {},
+                      const CLI::App* command = nullptr);
 
 /// `spacecurve: <message>`, with `; <hint>` added when the message names no expectation.
 std::string lineWithExpectation(const std::string& message, const std::string& hint);

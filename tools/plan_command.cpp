@@ -52,18 +52,6 @@ CLI::Validator smoothingValue() {
       "auto or a length", kCheckedValue);
 }
 
-// planner::plan, with the guard's parameter named as the flag that sets it.
-planner::PlanResult planSharpTurnsNamed(const io::PointSet& input, const planner::PlannerConfig& config) {
-  try {
-    return planner::plan(input, config);
-  } catch (const poses::SharpTurnError& e) {
-    std::string message = e.what();
-    const std::string parameter = "allow_sharp_turns";
-    if (const auto at = message.find(parameter); at != std::string::npos) message.replace(at, parameter.size(), "--allow-sharp-turns");
-    throw DataError(message);
-  }
-}
-
 // Weak closure evidence, and the target intervals where a target is missing (worst first, at most 3 named):
 // one warning line each.
 std::string evidenceWarnings(const planner::PlanReport& r, const Points3& targets, const std::string& closed) {
@@ -302,7 +290,7 @@ void runPlan(PlanOptions& o) {
   const io::PointSet input = readInputs(o, bar);
   loadClearanceScene(o.clearance, o.config);
   o.config.validate();
-  const planner::PlanResult result = planSharpTurnsNamed(input, o.config);
+  const planner::PlanResult result = planner::plan(input, o.config);
   bar.finish();
   writeOutputs(o, result);
   if (!o.quiet) printSummary(o, result);  // --quiet: no summary (errors are still printed)

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "error_line.h"
+#include "parameter_flags.h"
 #include "option_checks.h"
 #include "render_options.h"
 #include "standard_output.h"
@@ -95,7 +96,7 @@ int main(int argc, char** argv) {
     tools::checkRenderCommand(options);
     draw(options);
   } catch (const Error& e) {
-    std::cerr << "spacecurve: " << e.what() << "\n";
+    std::cerr << "spacecurve: " << tools::withFlags(app, e.what()) << "\n";  // `view` as --view
     return static_cast<int>(e.exitCode());
   } catch (const std::exception& e) {
     std::cerr << "spacecurve: internal error: " << e.what() << "\n";

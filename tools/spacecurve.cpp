@@ -7,6 +7,7 @@
 
 #include "cli_app.h"
 #include "error_line.h"
+#include "parameter_flags.h"
 #include "render_command.h"
 #include "render_launcher.h"
 #include "standard_output.h"
@@ -58,9 +59,16 @@ int main(int argc, char** argv) {
   } catch (const spacecurve::tools::ReportedError& e) {  // spacecurve-render printed its own error line
     return static_cast<int>(e.exitCode());
   } catch (const spacecurve::Error& e) {
-    const std::string located = yaml->locate(e.what());
-    std::cerr << (located != e.what() ? spacecurve::tools::lineWithExpectation(located, "expected a value as --help describes")
-                                      : spacecurve::tools::errorLine(e, cli->input(), cli->outputs()))
+    // The library names parameters (`speed`); shown as the command's options, and a parameter at fault that
+    // came from --config at its line. The command's own errors start with their option.
+    const auto commands = app.get_subcommands();
+    const CLI::App* command = commands.empty() ? nullptr : commands.front();
+    const auto* config_error = dynamic_cast<const spacecurve::ConfigError*>(&e);
+    const std::string flag = command && config_error ? spacecurve::tools::flagFor(*command, config_error->parameter()) : "";
+    const std::string message = command ? spacecurve::tools::withFlags(*command, e.what()) : std::string(e.what());
+    const std::string located = flag.empty() ? yaml->locate(message) : yaml->locateOption(flag, message);
+    std::cerr << (located != message ? spacecurve::tools::lineWithExpectation(located, "expected a value as --help describes")
+                                     : spacecurve::tools::errorLine(e, cli->input(), cli->outputs(), command))
               << "\n";
     return static_cast<int>(e.exitCode());
   } catch (const std::exception& e) {

@@ -94,17 +94,16 @@ std::vector<CLI::ConfigItem> YamlConfig::from_config(std::istream& input) const 
   return result;
 }
 
+std::string YamlConfig::locateOption(const std::string& flag, const std::string& message) const {
+  const auto it = lines_.find(flag);
+  return it == lines_.end() ? message : file_ + ":" + std::to_string(it->second) + ": " + message;
+}
+
 std::string YamlConfig::locate(const std::string& message) const {
-  for (const auto& [name, line] : lines_) {
-    std::size_t at = message.find(name);
-    while (at != std::string::npos) {
-      const std::size_t end = at + name.size();
-      if (end == message.size() || !(std::isalnum(static_cast<unsigned char>(message[end])) || message[end] == '-'))
-        return file_ + ":" + std::to_string(line) + ": " + message;
-      at = message.find(name, end);
-    }
-  }
-  return message;
+  // The command line's own messages start with their option ("--step: ..."): no search inside the text.
+  if (message.compare(0, 2, "--") != 0) return message;
+  const std::size_t end = message.find_first_of(": ", 2);
+  return locateOption(message.substr(0, end), message);
 }
 
 std::shared_ptr<YamlConfig> addYamlConfig(CLI::App& app) {

@@ -30,6 +30,8 @@ class YamlConfig : public CLI::Config {
 
   /// `message` prefixed with `file:line: ` when it names an option that came from the file.
   std::string locate(const std::string& message) const;
+  /// `message` prefixed with `file:line: ` when option `flag` ("--speed") came from the file.
+  std::string locateOption(const std::string& flag, const std::string& message) const;
   /// The file read, empty if none.
   const std::string& file() const { return file_; }
 

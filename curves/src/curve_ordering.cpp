@@ -397,11 +397,11 @@ void reverseOrder(CurveOrderingResult& r) {
 
 
 CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingConfig& config) {
-  if (config.neighbours < 2) throw ConfigError("curve ordering: neighbours must be >= 2");
+  if (config.neighbours < 2) throw ConfigError("neighbours", "must be >= 2");
   if (!(config.max_gap >= 0.0) || !std::isfinite(config.max_gap))
-    throw ConfigError("curve ordering: max_gap must be finite and >= 0 (0: from the evidence)");
+    throw ConfigError("max_gap", "must be finite and >= 0 (0: from the evidence)");
   if (!(config.evidence.alpha > 0.0 && config.evidence.alpha < 1.0))
-    throw ConfigError("curve ordering: evidence alpha must be in (0, 1)");
+    throw ConfigError("evidence.alpha", "must be in (0, 1)");
   const std::size_t n = points.size();
   if (n < 2) throw DataError("ordering needs at least 2 points, got " + std::to_string(n));
   if (n >= kNone) throw DataError("ordering takes fewer than 2^32 - 1 points, got " + std::to_string(n));
@@ -460,7 +460,7 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
     for (std::size_t k = 0; k < shown; ++k) sizes += (k == 0 ? "" : ", ") + std::to_string(result.curve_sizes[k]);
     if (shown < result.curve_sizes.size()) sizes += " and " + std::to_string(result.curve_sizes.size() - shown) + " more";
     throw DataError("the points form " + std::to_string(result.curve_sizes.size()) + " separate curves (sizes " +
-                    sizes + "); expected one curve, or --largest-curve to keep the biggest");
+                    sizes + "); expected one curve, or `largest_curve` to keep the biggest");
   }
   result.dropped = n - size_of[root];
   Id start = root;  // the vertex of the curve's smallest caller index

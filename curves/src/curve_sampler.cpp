@@ -9,17 +9,17 @@
 namespace spacecurve::curves {
 
 std::vector<CurveSample> sampleSubdivisions(const CubicSpline3& spline, int subdivisions) {
-  if (subdivisions < 1) throw ConfigError("subdivisions must be >= 1, got " + std::to_string(subdivisions));
+  if (subdivisions < 1) throw ConfigError("subdivisions", "must be >= 1, got " + std::to_string(subdivisions));
   return sampleParts(spline, {subdivisions}, false);
 }
 
 void SamplingConfig::validate() const {
   if (subdivisions < 1 || subdivisions > 100000)
-    throw ConfigError("subdivisions must be in [1, 100000], got " + std::to_string(subdivisions));
+    throw ConfigError("subdivisions", "must be in [1, 100000], got " + std::to_string(subdivisions));
   // Written so that NaN fails too (every comparison with NaN is false).
-  if (!(step >= 0.0) || !std::isfinite(step)) throw ConfigError("step must be finite and >= 0 (0: off)");
+  if (!(step >= 0.0) || !std::isfinite(step)) throw ConfigError("step", "must be finite and >= 0 (0: off)");
   if (!(chord_tolerance >= 0.0) || !std::isfinite(chord_tolerance))
-    throw ConfigError("chord tolerance must be finite and >= 0 (0: off)");
+    throw ConfigError("chord_tolerance", "must be finite and >= 0 (0: off)");
 }
 
 namespace {
@@ -60,7 +60,7 @@ void checkPoseCount(const std::vector<int>& parts) {
   for (const int p : parts) total += static_cast<std::size_t>(std::max(p, 0));
   if (total > kMaxPoses)
     throw DataError("the sampling rules ask for " + std::to_string(total) + " poses; expected at most " +
-                    std::to_string(kMaxPoses) + " (a coarser --step, --chord-tolerance or --max-angle, or --smoothing "
+                    std::to_string(kMaxPoses) + " (a coarser `step`, `chord_tolerance` or `max_angle_deg`, or `smoothing` "
                     "for a kinked curve)");
 }
 

@@ -211,7 +211,7 @@ Setup setUp(const Points3& points, const Points3* normals, const CylinderFitConf
   const std::size_t n = points.size();
   if (n < kMinPoints)
     throw DataError("a cylinder needs at least 6 points, got " + count(n) + "; expected 6 or more points");
-  if (normals && normals->size() != n) throw ConfigError("normals must match the points one to one");
+  if (normals && normals->size() != n) throw ConfigError("normals", "must match the points one to one");
   checkCoordinateRange(points);
   Setup s;
   s.shape = shapeOf(points, sampleIndices(n, 100000, config.seed));
@@ -398,31 +398,31 @@ std::size_t chosen(const Points3& points, const std::vector<CylinderFitResult>& 
 void CylinderFitConfig::validate() const {
   // Written so that NaN fails too (every comparison with NaN is false).
   if (!(distance_threshold >= 0.0) || !std::isfinite(distance_threshold))
-    throw ConfigError("distance_threshold must be finite and >= 0 (0 = automatic)");
+    throw ConfigError("distance_threshold", "must be finite and >= 0 (0 = automatic)");
   if (!(radius_min >= 0.0) || !(radius_max >= 0.0) || !std::isfinite(radius_min) || !std::isfinite(radius_max))
-    throw ConfigError("radius_min and radius_max must be finite and >= 0");
+    throw ConfigError("`radius_min` and `radius_max` must be finite and >= 0");
   if (radius_max > 0.0 && radius_max < radius_min)
-    throw ConfigError("radius_max: " + std::to_string(radius_max) + " is below radius_min " +
-                      std::to_string(radius_min) + "; expected radius_max >= radius_min (or 0)");
+    throw ConfigError("radius_max", std::to_string(radius_max) + " is below `radius_min` " +
+                      std::to_string(radius_min) + "; expected `radius_max` >= `radius_min` (or 0)");
   if (!(axis_prior_max_angle_deg > 0.0) || axis_prior_max_angle_deg > 90.0)
-    throw ConfigError("axis_prior_max_angle_deg must be in (0, 90] degrees");
-  if (axis_prior && !(axis_prior->norm() > 0.0)) throw ConfigError("axis_prior direction is zero");
-  if (directions < 1) throw ConfigError("directions must be >= 1");
-  if (max_iterations < 1) throw ConfigError("max_iterations must be >= 1");
-  if (!(confidence > 0.0 && confidence < 1.0)) throw ConfigError("confidence must be in (0, 1)");
+    throw ConfigError("axis_prior_max_angle_deg", "must be in (0, 90] degrees");
+  if (axis_prior && !(axis_prior->norm() > 0.0)) throw ConfigError("axis_prior", "direction is zero; expected a direction");
+  if (directions < 1) throw ConfigError("directions", "must be >= 1");
+  if (max_iterations < 1) throw ConfigError("max_iterations", "must be >= 1");
+  if (!(confidence > 0.0 && confidence < 1.0)) throw ConfigError("confidence", "must be in (0, 1)");
   if (max_scoring_points < kMinPoints || max_refinement_points < kMinPoints || max_sample_points < kMinPoints)
     throw ConfigError("max_scoring_points, max_refinement_points and max_sample_points must be at least 6");
   if (!(min_inlier_fraction > 0.0 && min_inlier_fraction <= 1.0))
-    throw ConfigError("min_inlier_fraction must be in (0, 1]");
+    throw ConfigError("min_inlier_fraction", "must be in (0, 1]");
   if (!(min_cylinder_fraction >= 0.0 && min_cylinder_fraction <= 1.0))
-    throw ConfigError("min_cylinder_fraction must be in [0, 1]");
-  if (!(min_coverage_deg >= 0.0 && min_coverage_deg <= 360.0)) throw ConfigError("min_coverage_deg must be in [0, 360]");
+    throw ConfigError("min_cylinder_fraction", "must be in [0, 1]");
+  if (!(min_coverage_deg >= 0.0 && min_coverage_deg <= 360.0)) throw ConfigError("min_coverage_deg", "must be in [0, 360]");
   if (!(max_normal_turn_deg > 0.0 && max_normal_turn_deg <= 90.0) || !(max_normal_deviation_deg > 0.0 && max_normal_deviation_deg <= 90.0))
     throw ConfigError("max_normal_turn_deg and max_normal_deviation_deg must be in (0, 90] degrees");
-  if (normal_neighbours < 3) throw ConfigError("normal_neighbours must be >= 3");
+  if (normal_neighbours < 3) throw ConfigError("normal_neighbours", "must be >= 3");
   if (!(max_normal_angle_deg > 0.0 && max_normal_angle_deg <= 90.0))
-    throw ConfigError("max_normal_angle_deg must be in (0, 90] degrees");
-  if (!choice.point.allFinite()) throw ConfigError("choice.point must be finite");
+    throw ConfigError("max_normal_angle_deg", "must be in (0, 90] degrees");
+  if (!choice.point.allFinite()) throw ConfigError("choice.point", "must be finite");
 }
 
 namespace {

@@ -8,9 +8,9 @@ namespace spacecurve::fitting {
 
 void PathSplineConfig::validate() const {
   if (smoothing != kAutoSmoothing && !(std::isfinite(smoothing) && smoothing >= 0.0))
-    throw ConfigError("smoothing must be auto, 0 (interpolate) or a finite distance > 0");
-  if (!(noise_dimensions > 0.0)) throw ConfigError("noise_dimensions must be > 0");
-  if (!(max_noise_sigmas > 0.0)) throw ConfigError("max_noise_sigmas must be > 0");
+    throw ConfigError("smoothing", "must be auto, 0 (interpolate) or a finite distance > 0");
+  if (!(noise_dimensions > 0.0)) throw ConfigError("noise_dimensions", "must be > 0");
+  if (!(max_noise_sigmas > 0.0)) throw ConfigError("max_noise_sigmas", "must be > 0");
 }
 
 PathSplineResult fitPathSpline(const Points3& targets, bool closed, double sigma, const PathSplineConfig& config,

@@ -45,7 +45,7 @@ void checkPointFile(const std::string& path, const ReadOptions& options) {
   checkInputFile(path, kPointFile);  // a regular file within its size limit, before a byte is read
   const std::string ext = extensionOf(path);
   if ((ext == ".pcd" || ext == ".ply") && !options.columns.empty())
-    throw ConfigError("--columns: " + path + " is " + ext + "; expected --columns only with text files (.csv .txt .tsv .xyz)");
+    throw ConfigError("columns", path + " is " + ext + "; expected `columns` only with text files (.csv .txt .tsv .xyz)");
 }
 
 }  // namespace detail

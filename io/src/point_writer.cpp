@@ -25,13 +25,13 @@ PcdFormat parsePcdFormat(const std::string& text) {
   if (text == "ascii") return PcdFormat::kAscii;
   if (text == "binary") return PcdFormat::kBinary;
   if (text == "binary_compressed") return PcdFormat::kBinaryCompressed;
-  throw ConfigError("--pcd-format " + echoed(text) + ": expected ascii, binary or binary_compressed");
+  throw ConfigError("pcd", echoed(text) + "; expected ascii, binary or binary_compressed");
 }
 
 PlyFormat parsePlyFormat(const std::string& text) {
   if (text == "ascii") return PlyFormat::kAscii;
   if (text == "binary") return PlyFormat::kBinary;
-  throw ConfigError("--ply-format " + echoed(text) + ": expected ascii or binary");
+  throw ConfigError("ply", echoed(text) + "; expected ascii or binary");
 }
 
 bool isPointFileExtension(const std::string& path) {

@@ -20,7 +20,7 @@ void writeKrl(std::ostream& out, const poses::ToolPath& path, const ExportConfig
   if (config.speed > 0.0)
     out << "$VEL.CP = " << fixed(config.speed * to_m, 6) << " ; m/s\n";
   else
-    out << "; no --speed: $VEL.CP as set on the controller\n";
+    out << "; no speed given: $VEL.CP as set on the controller\n";
   if (config.accel > 0.0) out << "$ACC.CP = " << fixed(config.accel * to_m, 6) << " ; m/s^2\n";
   out << "$APO.CDIS = 0.1 ; mm\n";
   for (std::size_t i = 0; i < path.poses.size(); ++i) {

@@ -34,8 +34,7 @@ constexpr FormatName kFormats[] = {
 PoseFormat parsePoseFormat(const std::string& name) {
   for (const FormatName& f : kFormats)
     if (name == f.name) return f.format;
-  throw ConfigError("--format: unknown format '" + name +
-                    "'; expected csv, json, pcd, ply, krl, rapid or urscript");
+  throw ConfigError("format", "unknown format " + echoed(name) + "; expected csv, json, pcd, ply, krl, rapid or urscript");
 }
 
 const char* toString(PoseFormat format) {
@@ -63,7 +62,7 @@ PoseFormat choosePoseFormat(const std::string& path, const std::string& format_n
                      });
   throw ConfigError((plain ? path : shortened(path)) + ": unknown extension " +
                     echoed(std::filesystem::path(path).extension().string()) +
-                    " for poses; expected .csv .json .pcd .ply .src .mod .script, or --format");
+                    " for poses; expected .csv .json .pcd .ply .src .mod .script, or `format`");
 }
 
 bool isRobotProgram(PoseFormat f) {
@@ -73,20 +72,20 @@ bool isRobotProgram(PoseFormat f) {
 void ExportConfig::validate() const {
   tool.validate();
   if (!isRobotProgram(format) && tool.tool_z != poses::ToolZ::kOutward)
-    throw ConfigError(std::string("--tool-z: a ") + toString(format) +
+    throw ConfigError("tool_z", std::string("a ") + toString(format) +
                       " file keeps the paper's frame; expected a robot program (.src .mod .script)");
   if (!isRobotProgram(format) && tool.tcp_offset != 0.0)
-    throw ConfigError(std::string("--tcp-offset: a ") + toString(format) +
+    throw ConfigError("tcp_offset", std::string("a ") + toString(format) +
                       " file keeps the planned points; expected a robot program (.src .mod .script)");
-  if (!std::isfinite(speed) || speed < 0.0) throw ConfigError("--speed: expected a number > 0");
-  if (!std::isfinite(accel) || accel < 0.0) throw ConfigError("--accel: expected a number > 0");
+  if (!std::isfinite(speed) || speed < 0.0) throw ConfigError("speed", "not a number >= 0; expected a number > 0, or 0 for none");
+  if (!std::isfinite(accel) || accel < 0.0) throw ConfigError("accel", "not a number >= 0; expected a number > 0, or 0 for none");
   if ((format == PoseFormat::kPcd || format == PoseFormat::kPly) && (speed > 0.0 || accel > 0.0))
-    throw ConfigError(std::string("--speed: a ") + toString(format) +
+    throw ConfigError("speed", std::string("a ") + toString(format) +
                       " file carries no times; expected csv, json or a robot program");
   if (!std::isfinite(frame_length) || frame_length < 0.0)
-    throw ConfigError("frame length: expected a number >= 0");
+    throw ConfigError("frame_length", "expected a number >= 0");
   if (program_name.empty() || !std::isalpha(static_cast<unsigned char>(program_name[0])))
-    throw ConfigError("program name " + echoed(program_name) + ": expected a name starting with a letter");
+    throw ConfigError("program_name", echoed(program_name) + "; expected a name starting with a letter");
 }
 
 void writePoses(std::ostream& out, const poses::ToolPath& path, const ExportConfig& config) {

@@ -105,7 +105,7 @@ std::string joined(const std::vector<std::string>& names) {
 Selection selectFromOptions(const std::vector<std::string>& columns, const std::vector<std::string>& header,
                             std::size_t field_count, const std::string& name) {
   if (columns.size() != 3)
-    throw ConfigError("--columns: got " + std::to_string(columns.size()) + " fields; expected exactly three (x,y,z)");
+    throw ConfigError("columns", "got " + std::to_string(columns.size()) + " fields; expected exactly three (x,y,z)");
   std::array<std::size_t, 3> picked{};
   for (std::size_t axis = 0; axis < 3; ++axis) {
     std::size_t index = 0;
@@ -117,13 +117,13 @@ Selection selectFromOptions(const std::vector<std::string>& columns, const std::
       const auto it = std::find(header.begin(), header.end(), lower(c));
       if (it == header.end())
         throw InputError(name, 0, 0,
-                         "--columns: no field named " + echoed(c) + "; expected one of the header's fields (" +
+                         "`columns`: no field named " + echoed(c) + "; expected one of the header's fields (" +
                              (header.empty() ? std::string("the file has no header") : shortened(joined(header))) + ")");
       picked[axis] = static_cast<std::size_t>(it - header.begin());
     }
     if (picked[axis] >= field_count)
       throw InputError(name, 0, 0,
-                       "--columns asks for column " + std::to_string(picked[axis]) + " but rows have " +
+                       "`columns` asks for column " + std::to_string(picked[axis]) + " but rows have " +
                            std::to_string(field_count) + " fields; expected 0-based columns below " + std::to_string(field_count));
   }
   return {picked};
@@ -141,7 +141,7 @@ Selection selectFromHeader(const std::vector<std::string>& header, const std::st
   if (groups == 0 || positions[1].size() != groups || positions[2].size() != groups)
     throw InputError(name, line, 1,
                      "header " + echoed(joined(header)) +
-                         " has no complete x,y,z field set; expected fields named x, y and z (or --columns)");
+                         " has no complete x,y,z field set; expected fields named x, y and z (or `columns`)");
   Selection selection(groups);
   for (std::size_t g = 0; g < groups; ++g)
     for (std::size_t axis = 0; axis < 3; ++axis) selection[g][axis] = positions[axis][g];
@@ -337,7 +337,7 @@ Layout layoutOf(const FirstLine& line, const std::string& name, const ReadOption
   } else {
     throw InputError(name, line.number, 1,
                      "found " + std::to_string(layout.field_count) +
-                         " columns and no header; expected 3 (x y z), a header naming x,y,z, or --columns");
+                         " columns and no header; expected 3 (x y z), a header naming x,y,z, or `columns`");
   }
   layout.target.assign(layout.field_count, -1);
   for (std::size_t g = 0; g < layout.selection.size(); ++g)

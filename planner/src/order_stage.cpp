@@ -24,7 +24,7 @@ void checkStrayCurves(const std::vector<std::size_t>& sizes, double fraction) {
   percent << fraction * 100.0;
   throw DataError("the thinned targets form " + std::to_string(sizes.size()) + " separate curves (sizes " + list +
                   "), the second too big for strays (under " + percent.str() +
-                  " % of the largest); expected one curve, or --largest-curve to keep the biggest");
+                  " % of the largest); expected one curve, or `largest_curve` to keep the biggest");
 }
 
 // The paper: by angle about the axis (z).

@@ -239,7 +239,7 @@ void addPoses(nlohmann::ordered_json& j, const PlanReport& r) {
   }
   j["tangent"] = r.tangent;
   j["normal"] = r.normal;
-  if (r.surface_ignored) j["surface_cloud_ignored"] = "a surface cloud was given, but --normal chose " + r.normal;
+  if (r.surface_ignored) j["surface_cloud_ignored"] = "a surface cloud was given, but the normal chosen is " + r.normal;
   if (r.normal == "surface") {
     j["surface_points"] = r.surface_points;
     j["max_projection"] = r.max_projection;

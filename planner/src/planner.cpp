@@ -49,11 +49,11 @@ void PlannerConfig::validate() const {
   if (!(max_gap >= 0.0) || !std::isfinite(max_gap)) throw ConfigError("max_gap must be finite and >= 0 (0: from the evidence)");
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) throw ConfigError("tolerance must be finite and >= 0 (0: automatic)");
   if (!(max_angle_deg >= 0.0 && max_angle_deg < 180.0)) throw ConfigError("max angle must be in [0, 180) degrees");
-  if (normalKind() == NormalKind::kSurface && !surface) throw ConfigError("--normal: surface needs a scan; expected --surface-cloud scan.pcd with it");
+  if (normalKind() == NormalKind::kSurface && !surface) throw ConfigError("normal", "surface needs a scan; expected `surface` scan.pcd with it");
   if (normalKind() == NormalKind::kCylinder && method == Method::kPaper)
-    throw ConfigError("--normal: cylinder needs the recovered axis; expected --method robust with it");
+    throw ConfigError("normal", "cylinder needs the recovered axis; expected `method` robust with it");
   if (project_to_surface && normalKind() != NormalKind::kSurface)
-    throw ConfigError("--project-to-surface: no surface to project onto; expected --normal surface (--surface-cloud) with it");
+    throw ConfigError("project_to_surface", "no surface to project onto; expected `normal` surface (a `surface` scan) with it");
   if (!(outliers.max_sigmas > 0.0) || !std::isfinite(outliers.max_sigmas)) throw ConfigError("outlier sigmas must be > 0");
   thinning.validate();
   if (!(stray_curve_fraction >= 0.0 && stray_curve_fraction <= 1.0)) throw ConfigError("stray curve fraction must be in [0, 1]");

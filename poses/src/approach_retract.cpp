@@ -12,8 +12,7 @@ namespace spacecurve::poses {
 namespace {
 void checkDistance(double d, const char* option) {
   if (!std::isfinite(d) || d < 0.0)
-    throw ConfigError(
-        fmt::format("{}: {} is not a distance; expected a number >= 0 (input units)", option, d));
+    throw ConfigError(option, fmt::format("{} is not a distance; expected a number >= 0 (input units)", d));
 }
 Pose movedAlongB(const Pose& pose, double distance, double s) {
   Pose out = pose;
@@ -24,8 +23,8 @@ Pose movedAlongB(const Pose& pose, double distance, double s) {
 }  // namespace
 
 void ApproachRetractConfig::validate() const {
-  checkDistance(approach, "--approach");
-  checkDistance(retract, "--retract");
+  checkDistance(approach, "approach");
+  checkDistance(retract, "retract");
 }
 
 ToolPath addApproachRetract(const ToolPath& path, const ApproachRetractConfig& config) {

@@ -28,11 +28,11 @@ std::string number(double x) {
 
 void ClearanceConfig::validate() const {
   if (!(tool_radius > 0.0) || !std::isfinite(tool_radius))
-    throw ConfigError("--tool-radius: " + number(tool_radius) + " is not a tool radius; expected a radius > 0 (input units)");
+    throw ConfigError("tool_radius", number(tool_radius) + " is not a tool radius; expected a radius > 0 (input units)");
   if (!(tool_length > 0.0) || !std::isfinite(tool_length))
-    throw ConfigError("--tool-length: " + number(tool_length) + " is not a tool length; expected a length > 0 (input units)");
+    throw ConfigError("tool_length", number(tool_length) + " is not a tool length; expected a length > 0 (input units)");
   if (!(contact_clearance >= 0.0) || !std::isfinite(contact_clearance))
-    throw ConfigError("--contact-clearance: " + number(contact_clearance) +
+    throw ConfigError("contact_clearance", number(contact_clearance) +
                       " is not a radius; expected a radius >= 0 (0 = tool radius + one cell diagonal)");
 }
 

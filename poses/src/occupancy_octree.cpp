@@ -14,7 +14,7 @@ namespace spacecurve::poses {
 
 OccupancyOctree OccupancyOctree::fromPoints(const Points3& points, double resolution) {
   if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw ConfigError("--resolution: " + std::to_string(resolution) + " is not a cell size; expected a cell size > 0");
+    throw ConfigError("resolution", std::to_string(resolution) + " is not a cell size; expected a cell size > 0");
   auto tree = std::make_unique<octomap::OcTree>(resolution);
   // One key per cell first (many points share a cell), then each occupied cell is set once, lazily, and
   // the inner nodes are updated in one pass: far cheaper than one updateNode per point.
@@ -72,7 +72,7 @@ Points3 OccupancyOctree::occupiedCellCentres(std::size_t max_cells) const {
     const std::size_t cells = per_axis * per_axis * per_axis;
     if (centres.size() + cells > max_cells)
       throw DataError("the scene has more than " + std::to_string(max_cells) +
-                      " occupied cells at its resolution; expected a coarser --resolution or a smaller scene");
+                      " occupied cells at its resolution; expected a coarser `resolution` or a smaller scene");
     // Cell centres of a leaf of edge per_axis * res centred at c.
     const double first = -0.5 * static_cast<double>(per_axis) * res + 0.5 * res;
     for (std::size_t i = 0; i < per_axis; ++i)

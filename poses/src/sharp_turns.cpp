@@ -112,7 +112,7 @@ void throwIfSharp(const SharpTurnResult& result) {
   if (!result.any()) return;
   const std::string more = result.count > 1 ? fmt::format(", and {} more", result.count - 1) : std::string();
   throw SharpTurnError("the path turns sharply: " + result.turns.front().what() + more +
-                           "; expected a smooth path (allow_sharp_turns plans it anyway)",
+                           "; expected a smooth path (`allow_sharp_turns` plans it anyway)",
                        result);
 }
 

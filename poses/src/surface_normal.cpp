@@ -432,7 +432,7 @@ std::vector<SurfaceEstimate> SurfaceNormal::estimate(const Points3& positions) c
     throw DataError("pose " + std::to_string(worst) + " at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
                     ", " + std::to_string(p.z()) + ") is " + std::to_string((out[worst].nearest - p).norm()) +
                     " from the surface scan; expected at most " + std::to_string(impl_->config.max_distance) +
-                    " (is it the scan of this workpiece? --max-surface-distance)");
+                    " (is it the scan of this workpiece? `max_distance`)");
   }
   if (impl_->config.viewpoint || out.size() < 2) return out;
   // No viewpoint: a minimum-spanning-tree orientation over the curve's points (on the query positions:
@@ -442,7 +442,7 @@ std::vector<SurfaceEstimate> SurfaceNormal::estimate(const Points3& positions) c
   if (unoriented > 0)
     throw DataError("surface normal: the curve's points fall apart into pieces that the MST orientation cannot "
                     "connect (" + std::to_string(unoriented) + " of " + std::to_string(out.size()) +
-                    " left unoriented); give --viewpoint");
+                    " left unoriented); give `viewpoint`");
   return out;
 }
 

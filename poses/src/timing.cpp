@@ -12,11 +12,10 @@ namespace spacecurve::poses {
 
 void TimingConfig::validate() const {
   if (!std::isfinite(speed) || speed <= 0.0)
-    throw ConfigError(
-        fmt::format("--speed: {} is not a speed; expected a number > 0 (input units per second)", speed));
+    throw ConfigError("speed", fmt::format("{} is not a speed; expected a number > 0 (input units per second)", speed));
   if (!std::isfinite(accel) || accel < 0.0)
-    throw ConfigError(fmt::format(
-        "--accel: {} is not an acceleration; expected a number > 0 (input units per second squared)", accel));
+    throw ConfigError("accel",
+                      fmt::format("{} is not an acceleration; expected a number > 0 (input units per second squared)", accel));
 }
 
 TimingResult timeAlongArcLength(const std::vector<double>& s, const TimingConfig& config) {

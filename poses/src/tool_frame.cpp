@@ -10,14 +10,14 @@ namespace spacecurve::poses {
 ToolZ parseToolZ(const std::string& name) {
   if (name == "outward") return ToolZ::kOutward;
   if (name == "inward") return ToolZ::kInward;
-  throw ConfigError("--tool-z: unknown direction " + echoed(name) + "; expected inward or outward");
+  throw ConfigError("tool_z", "unknown direction " + echoed(name) + "; expected inward or outward");
 }
 
 const char* toString(ToolZ tool_z) { return tool_z == ToolZ::kInward ? "inward" : "outward"; }
 
 void ToolFrameConfig::validate() const {
   if (!std::isfinite(tcp_offset))
-    throw ConfigError("--tcp-offset: not a finite number; expected a distance along b");
+    throw ConfigError("tcp_offset", "not a finite number; expected a distance along b");
 }
 
 Pose toToolFrame(const Pose& pose, const ToolFrameConfig& config) {

@@ -8,7 +8,7 @@ namespace spacecurve::poses {
 LengthUnit parseLengthUnit(const std::string& name) {
   if (name == "mm") return LengthUnit::kMillimetre;
   if (name == "m") return LengthUnit::kMetre;
-  throw ConfigError("--units: unknown unit " + echoed(name) + "; expected mm or m");
+  throw ConfigError("units", "unknown unit " + echoed(name) + "; expected mm or m");
 }
 
 const char* toString(LengthUnit unit) { return unit == LengthUnit::kMetre ? "m" : "mm"; }

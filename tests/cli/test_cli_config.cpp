@@ -80,6 +80,8 @@ TEST_F(Config, BadFilesNameTheFileAndLine) {
            {"method: robust\nsubdivisions: 0\n", 2, "plan.yaml:2: --subdivisions"},
            {"method: sideways\n", 2, "plan.yaml:1: --method"},
            {"viewpoint: [1, 2]\nnormal: surface\n", 2, "plan.yaml:1"},
+           // A library error names its parameter: the line that set it, the parameter shown as its option.
+           {"method: paper\nnormal: cylinder\n", 2, "plan.yaml:2: --normal: cylinder needs the recovered axis; expected --method robust with it"},
            {"subdivisions:\n", 2, "plan.yaml:1: option 'subdivisions' has no value"},
            {"cylinder:\n  threshold: 2\n", 2, "plan.yaml:1: unknown option 'cylinder'"},
            {"subdivisions: [1, 2\nmethod: paper\n", 3, "plan.yaml:"},

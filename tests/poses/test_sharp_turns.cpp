@@ -61,7 +61,7 @@ TEST(SharpTurns, AFlippedFrameIsFoundAtItsPose) {
     const std::string what = e.what();
     EXPECT_NE(what.find("the path turns sharply: frames turn 1"), std::string::npos) << what;
     EXPECT_NE(what.find("target interval 12-13"), std::string::npos) << what;
-    EXPECT_NE(what.find(", and 1 more; expected a smooth path (allow_sharp_turns"), std::string::npos) << what;
+    EXPECT_NE(what.find(", and 1 more; expected a smooth path (`allow_sharp_turns`"), std::string::npos) << what;
     EXPECT_EQ(e.exitCode(), ExitCode::kData);
   }
 }

@@ -50,7 +50,7 @@ TEST(ParseView, RejectsUnknownViews) {
       parseView(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";
     } catch (const spacecurve::ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("--view"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("`view`: "), std::string::npos) << e.what();
     }
   }
 }

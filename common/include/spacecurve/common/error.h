@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace spacecurve {
 
@@ -107,15 +108,28 @@ class NoModelError : public Error {
 };
 
 /// \brief A configuration value out of its range, or options that contradict each other.
+/// \details Library messages name configuration parameters, never command-line flags: a parameter is written
+/// in backquotes (`` `speed` ``, `` `sampling.step` ``), and the error a parameter is at fault for carries it in
+/// parameter(). The command line shows each backquoted parameter as its option (`--speed`) and a
+/// --config file error at the line that set it (tools/parameter_flags.h).
 /// \code
 ///   spacecurve::planner::PlannerConfig config;
 ///   config.sampling.subdivisions = 0;
-///   config.validate();  // throws ConfigError: exit 2
+///   config.validate();  // throws ConfigError: exit 2, parameter() "subdivisions"
 /// \endcode
 class ConfigError : public Error {
  public:
   using Error::Error;
+  /// `parameter` (the configuration member at fault) and what was wrong with it: what() is
+  /// "`parameter`: message".
+  ConfigError(std::string parameter, const std::string& message)
+      : Error("`" + parameter + "`: " + message), parameter_(std::move(parameter)) {}
   ExitCode exitCode() const override { return ExitCode::kUsage; }
+  /// The configuration member at fault ("" when the error is not one parameter's).
+  const std::string& parameter() const { return parameter_; }
+
+ private:
+  std::string parameter_;
 };
 
 /// \brief An output file that cannot be created, written or renamed into place.
