@@ -2,7 +2,7 @@
 # Runs every libFuzzer target of build-asan/ (scripts/sanitize.sh builds them) for SECONDS each (default
 # 60), seeded from tests/fuzz/corpus/<target>/ (hand-made files and the regression inputs of every defect
 # found so far) plus the sample files its reader takes (the mug scan from ../shared/data where present).
-# Prints executions and time per target; fails on any crash, timeout (-timeout=10 s per input, 30 s for the
+# Prints executions and time per target; fails on any crash, timeout (-timeout=10 s per input, 60 s for the
 # planner), out-of-memory (-rss_limit_mb=2048) or sanitizer report.
 # Crash inputs are kept in build-asan/fuzz/artifacts/. The seed is fixed (SPACECURVE_FUZZ_SEED, default 1)
 # and the corpus copied afresh, so a run repeats the inputs of the previous one (as far as its time reaches).
@@ -23,7 +23,7 @@ declare -A max_len=([text_reader]=16384 [pcd_reader]=16384 [ply_reader]=16384 [p
 # The planner's kinked-curve inputs take up to ~15 s under ASan+UBSan on a loaded machine (0.7 s in Release).
 # (A 228-byte input of 2026-12-17 that asked 10^6 parts of one interval, 126 s under the sanitizers, was an
 # arc-length defect at a near-cusp, fixed: corpus/planner/regress_cusp_arc_length, 0.2 s in Release.)
-declare -A timeout=([text_reader]=10 [pcd_reader]=10 [ply_reader]=10 [planner]=30 [ascii_pcd]=10 [options]=10)
+declare -A timeout=([text_reader]=10 [pcd_reader]=10 [ply_reader]=10 [planner]=60 [ascii_pcd]=10 [options]=10)
 failed=0
 summary=()
 for target in text_reader pcd_reader ply_reader planner ascii_pcd options; do

@@ -45,6 +45,9 @@ bool count(std::string_view t, std::uint64_t& v) {
 }
 
 // One coordinate token as PCL reads it: "nan" in any case is NaN; float fields parse as float.
+// A number, or a hole (inf, nan) that the caller drops and counts.
+bool isValue(NumberStatus status) { return status == NumberStatus::kOk || status == NumberStatus::kNonFinite; }
+
 bool coordinate(std::string_view t, bool is_float, double& v) {
   if (t.size() == 3 && (t[0] == 'n' || t[0] == 'N') && (t[1] == 'a' || t[1] == 'A') && (t[2] == 'n' || t[2] == 'N')) {
     v = std::numeric_limits<double>::quiet_NaN();
@@ -52,20 +55,18 @@ bool coordinate(std::string_view t, bool is_float, double& v) {
   }
   const char* a = t.data();
   const char* b = a + t.size();
-  if (a < b && *a == '+') ++a;
+  if (a < b && *a == '+') {  // from_chars takes no '+'; one sign only ("+-52e0" read as -52: fuzz_ascii_pcd)
+    ++a;
+    if (a < b && (*a == '-' || *a == '+')) return false;
+  }
+  // The common plain decimals by the quick parser, the rest by the text reader's grammar (number_text.h).
   if (is_float) {
     float f = 0;
-    if (parseSimpleDecimal(a, b, f)) {
-      v = f;
-      return true;
-    }
-    const auto [end, ec] = std::from_chars(a, b, f);
+    const bool ok = parseSimpleDecimal(a, b, f) || isValue(parseNumberText(t, f));
     v = f;
-    return ec == std::errc() && end == b;
+    return ok;
   }
-  if (parseSimpleDecimal(a, b, v)) return true;
-  const auto [end, ec] = std::from_chars(a, b, v);
-  return ec == std::errc() && end == b;
+  return parseSimpleDecimal(a, b, v) || isValue(parseNumberText(t, v));
 }
 
 struct Axis {

@@ -3,6 +3,7 @@
 // 24 bytes each (three doubles, non-finite ones skipped as the readers drop them). A typed spacecurve::Error
 // is an accepted answer; a crash, a sanitizer report, another exception or a non-rigid or non-finite pose is
 // a defect.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -55,7 +56,7 @@ void checkPoses(const spacecurve::planner::PlanResult& result) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 4) return 0;
-  const spacecurve::planner::PlannerConfig config = configFrom(data);
+  spacecurve::planner::PlannerConfig config = configFrom(data);
   const bool raw = (data[2] & 8) != 0;
   const double scale = 0.01 * (1 + (data[1] >> 6) * 30);  // 0.01 .. 0.91 per int16 step
   spacecurve::io::PointSet input;
@@ -79,6 +80,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     input.points.push_back(p);
   }
   input.group.assign(input.points.size(), 0);
+  // Step and chord tolerance in units of the input's extent past 100: a tolerance of 0.01 on a curve 10^4 long
+  // (the int16 coordinates scaled by 0.91) asks millions of poses, correctly, at 40 s an input under ASan.
+  if (!input.points.empty()) {
+    Eigen::Vector3d lo = input.points[0], hi = input.points[0];
+    for (const auto& p : input.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const double extent = std::max(1.0, (hi - lo).norm() / 100.0);
+    if (std::isfinite(extent)) {
+      config.sampling.step *= extent;
+      config.sampling.chord_tolerance *= extent;
+    }
+  }
   try {
     checkPoses(spacecurve::planner::plan(input, config));
   } catch (const spacecurve::Error&) {

@@ -113,6 +113,8 @@ TEST_F(ReaderLimits, AsciiPcdValuesFollowTheTextReadersGrammarAndMessages) {
       {"45,000 0 1 7", "v.pcd:13: column 1: '45,000' has a decimal comma; expected a decimal point (45.000)"},
       {"abc 0 1 7", "v.pcd:13: column 1: 'abc' is not a number; expected a decimal x"},
       {"0x1p3 0 1 7", "v.pcd:13: column 1: '0x1p3' is not a number; expected a decimal x"},
+      {"1 +-52e0 1 7", "v.pcd:13: column 3: '+-52e0' is not a number; expected a decimal y"},  // fuzz_ascii_pcd
+      {"1 2 ++3 7", "v.pcd:13: column 5: '++3' is not a number; expected a decimal z"},
       {"1 1e-50 1 7", "v.pcd:13: column 3: '1e-50' is too small for a float (TYPE F SIZE 4) (it would read as 0)"},
       {"1 2 1e39 7", "v.pcd:13: column 5: '1e39' is beyond the range of a float (TYPE F SIZE 4)"},
       {"1 2 3 7.5", "v.pcd:13: column 7: '7.5' is not an integer; expected an integer value of field 'label'"},
