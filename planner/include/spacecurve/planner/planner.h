@@ -34,18 +34,18 @@ namespace spacecurve::planner {
 
 /// The method. `kRobust` (default) recovers the cylinder's axis; `kPaper` assumes it is the z axis.
 enum class Method { kRobust, kPaper };
-Method parseMethod(const std::string& name);
-const char* toString(Method m);
+Method parseMethod(const std::string& name);  ///< `robust` or `paper`; ConfigError otherwise
+const char* toString(Method m);  ///< `robust` or `paper`
 
 /// Where the pose normal `b` comes from: eq. (3) (z axis), the recovered cylinder, or a surface scan.
 enum class NormalKind { kZAxis, kCylinder, kSurface };
 NormalKind parseNormalKind(const std::string& name);  ///< `z-axis`, `cylinder` or `surface`
-const char* toString(NormalKind k);
+const char* toString(NormalKind k);  ///< `z-axis`, `cylinder` or `surface`
 
 /// How targets are ordered: along the curve (curves::orderAlongCurve) or by angle about the axis.
 enum class OrderMethod { kGeneral, kAngle };
 OrderMethod parseOrderMethod(const std::string& name);  ///< `general` or `angle`
-const char* toString(OrderMethod m);
+const char* toString(OrderMethod m);  ///< `general` or `angle`
 
 /// \brief Every option of a plan, with the paper's values as defaults.
 /// \details The members follow the stages of plan() (plan_stages.h): fit (method, cylinder, outliers), clean
@@ -61,7 +61,7 @@ const char* toString(OrderMethod m);
 ///   auto result = spacecurve::planner::plan(input, config);
 /// \endcode
 struct PlannerConfig {
-  Method method = Method::kRobust;
+  Method method = Method::kRobust;  ///< the method: the defaults of the optional members below follow it
   fitting::CylinderFitConfig cylinder;     ///< kRobust: the axis recovery; its inliers are the targets
   filters::RadialOutlierConfig outliers;   ///< kPaper: radial outlier rule about z
   filters::DuplicateMergeConfig duplicates;  ///< the sparse path's duplicate merging
@@ -73,7 +73,7 @@ struct PlannerConfig {
   /// Dense path: a separate curve with fewer targets than this fraction of the largest curve's is a
   /// cluster of stray points and is dropped; a larger one is an error unless `largest_curve`.
   double stray_curve_fraction = 0.01;
-  curves::Closure closure = curves::Closure::kAuto;
+  curves::Closure closure = curves::Closure::kAuto;  ///< closed or open curve; kAuto: from the evidence
   double max_closing_gap = 3.0;            ///< angle ordering: see curves::AngleOrderingConfig
   std::optional<OrderMethod> order;        ///< default: kAngle for kPaper, kGeneral for kRobust
   bool largest_curve = false;              ///< several separate curves: plan the largest
@@ -103,7 +103,7 @@ struct PlannerConfig {
   /// The plan-quality guard (poses::findSharpTurns, the median target step as the bends' yardstick): a
   /// plan with a sharp turn is a poses::SharpTurnError unless `allow_sharp_turns` (then only reported).
   poses::SharpTurnConfig sharp_turns;
-  bool allow_sharp_turns = false;
+  bool allow_sharp_turns = false;  ///< plan a path with sharp turns anyway (listed in PlanReport::sharp_turns)
   /// Optional last stage: the tool's clearance at every pose of the tool path (PlanResult::path) against
   /// this occupancy octree of the scene.
   std::shared_ptr<const poses::OccupancyOctree> scene;
@@ -117,23 +117,29 @@ struct PlannerConfig {
   int num_threads = 0;
   ProgressHook progress;                   ///< called at each stage (stage, stages done, stages); may be empty
 
+  /// The normal source in force: `normal`, else kSurface with a scan, else the method's.
   NormalKind normalKind() const {
     if (normal) return *normal;
     if (surface) return NormalKind::kSurface;
     return method == Method::kPaper ? NormalKind::kZAxis : NormalKind::kCylinder;
   }
+  /// The ordering in force: `order`, else the method's.
   OrderMethod orderMethod() const { return order.value_or(method == Method::kPaper ? OrderMethod::kAngle : OrderMethod::kGeneral); }
+  /// The parameterization in force: `parameterization`, else the method's.
   fitting::Parameterization parameterizationKind() const {
     return parameterization.value_or(method == Method::kPaper ? fitting::Parameterization::kCentripetal
                                                               : fitting::Parameterization::kChordLength);
   }
+  /// The smoothing in force: `smoothing`, else the method's.
   double smoothingValue() const {
     return smoothing.value_or(method == Method::kPaper ? 0.0 : fitting::kAutoSmoothing);
   }
+  /// The end condition in force: `end_condition`, else the method's.
   fitting::EndCondition endCondition() const {
     return end_condition.value_or(method == Method::kPaper ? fitting::EndCondition::kNatural
                                                            : fitting::EndCondition::kNotAKnot);
   }
+  /// The tangent in force: `tangent`, else the method's.
   poses::TangentMethod tangentMethod() const {
     return tangent.value_or(method == Method::kPaper ? poses::TangentMethod::kForwardDifference
                                                      : poses::TangentMethod::kAnalytic);
@@ -146,7 +152,7 @@ struct PlannerConfig {
 /// \brief One removed outlier, for the report.
 struct RemovedOutlier {
   std::size_t index;  ///< in the input
-  Eigen::Vector3d point;
+  Eigen::Vector3d point;  ///< its coordinates
   double deviation;   ///< kPaper: radius about z minus the median; kRobust: signed distance to the surface
   double sigmas;      ///< |deviation| / robust sigma
 };
@@ -158,7 +164,7 @@ inline constexpr std::size_t kMaxListedOutliers = 10000;
 struct ThinningReport {
   std::size_t points = 0;         ///< kept points thinned
   double cell = 0.0;              ///< grid cell edge
-  bool cell_automatic = false;
+  bool cell_automatic = false;    ///< the cell chosen by the automatic rule (not configured)
   std::size_t max_cells = 0;      ///< the automatic cell's limit
   double min_cell_sigmas = 0.0;   ///< the automatic cell's floor, in cross-section sigmas
   double cross_sigma = 0.0;       ///< the kept points' measured spread across the curve
@@ -166,8 +172,9 @@ struct ThinningReport {
   std::size_t median_count = 0;   ///< points in the median occupied cell
   double min_fraction = 0.0;      ///< of the median cell's points: min_count
   std::size_t min_count = 0;      ///< fewer points than this: a cell of strays, dropped
-  std::size_t dropped_cells = 0, dropped_points = 0;
-  double stray_curve_fraction = 0.0;
+  std::size_t dropped_cells = 0;  ///< cells of strays dropped
+  std::size_t dropped_points = 0;  ///< the points in them
+  double stray_curve_fraction = 0.0;  ///< PlannerConfig::stray_curve_fraction in force
 };
 
 /// \brief The fit stage's outliers: the report's `outliers` object.
@@ -176,28 +183,28 @@ struct OutliersReport {
   double median_radius = 0.0;           ///< kPaper
   double sigma = 0.0;                   ///< kPaper: the radii's robust sigma
   double threshold = 0.0;               ///< largest deviation kept
-  std::size_t removed = 0;
+  std::size_t removed = 0;              ///< outliers removed (all, listed or not)
   std::vector<RemovedOutlier> points;   ///< the first kMaxListedOutliers of them, by input index
 };
 
 /// \brief The clean stage's merging (the sparse path): the report's `duplicates` object.
 struct DuplicatesReport {
-  double radius = 0.0;
-  bool radius_automatic = false;
-  double target_spacing = 0.0;
+  double radius = 0.0;             ///< points closer than this are one target
+  bool radius_automatic = false;   ///< the radius chosen from the target spacing (not configured)
+  double target_spacing = 0.0;     ///< the targets' typical spacing the automatic radius is scaled from
   std::size_t merged = 0;  ///< points merged into others (the dense path: into their cell's target)
   std::vector<std::vector<std::size_t>> groups;  ///< input indices merged into one target
 };
 
 /// \brief The targets' noise per coordinate, estimated: the report's `noise` object.
 struct NoiseReport {
-  double sigma = 0.0;
+  double sigma = 0.0;  ///< the estimated standard deviation per coordinate (input units)
   std::string source;  ///< "cylinder", "surface" or "along the curve"
 };
 
 /// \brief The spline stage's adequacy estimate: the report's `adequacy` object.
 struct AdequacyReport {
-  double tolerance = 0.0;
+  double tolerance = 0.0;  ///< PlannerConfig::tolerance in force (input units)
   std::size_t flagged = 0;                          ///< estimates above the tolerance
   std::vector<fitting::SegmentAdequacy> segments;   ///< one per target interval
 };
@@ -206,20 +213,24 @@ struct AdequacyReport {
 /// (`cylinder`, `outliers`, `thinning`, `duplicates`, `closure`, `noise`, `adequacy`, `clearance`); its
 /// top-level values are the scalars here, most of the same name.
 struct PlanReport {
-  std::string input;
-  Method method = Method::kPaper;
-  std::size_t points_read = 0, groups = 1, nan_dropped = 0;
+  std::string input;  ///< the input's source (its path, or what the caller set)
+  Method method = Method::kPaper;  ///< the method that ran
+  std::size_t points_read = 0;  ///< points read
+  std::size_t groups = 1;       ///< point groups of the file (repeated x,y,z columns)
+  std::size_t nan_dropped = 0;  ///< non-finite points dropped by the reader
   std::optional<fitting::CylinderModel> cylinder;     ///< kRobust: the recovered cylinder
-  std::size_t cylinder_hypotheses = 0;
-  /// kRobust: angle between each pose's normal and eq. (3)'s z-axis projection at the same point.
-  double max_normal_difference_deg = 0.0, median_normal_difference_deg = 0.0;
-  OutliersReport outliers;
+  std::size_t cylinder_hypotheses = 0;  ///< kRobust: candidate cylinders scored
+  /// kRobust: the largest angle between a pose's normal and eq. (3)'s z-axis projection at the same point.
+  double max_normal_difference_deg = 0.0;
+  double median_normal_difference_deg = 0.0;  ///< the median of the same angles
+  OutliersReport outliers;  ///< the fit stage's outliers
   std::optional<ThinningReport> thinning;  ///< the dense path: set instead of the duplicates' radius and groups
   DuplicatesReport duplicates;             ///< the sparse path; `merged` on both
-  std::size_t targets = 0;
-  bool closed = false;
-  double largest_gap = 0.0, median_step = 0.0;
-  OrderMethod order = OrderMethod::kAngle;
+  std::size_t targets = 0;  ///< targets planned
+  bool closed = false;  ///< the curve is closed
+  double largest_gap = 0.0;  ///< the widest step between consecutive targets
+  double median_step = 0.0;  ///< the median step between consecutive targets
+  OrderMethod order = OrderMethod::kAngle;  ///< the ordering that ran
   std::vector<std::size_t> curve_sizes;  ///< general ordering: points of each separate curve found
   std::size_t curve_dropped = 0;         ///< targets left out with largest_curve, or as stray curves (dense path)
   Points3 spikes;                        ///< general ordering: targets off the curve, removed after ordering
@@ -228,27 +239,28 @@ struct PlanReport {
   std::vector<curves::Gap> breaks;       ///< general ordering: the gaps that separated curves
   std::vector<curves::Gap> largest_gaps;  ///< general ordering: the planned curve's largest gaps
   curves::ClosureEvidence closure;        ///< general ordering: why open or closed
-  NoiseReport noise;
-  fitting::Parameterization parameterization = fitting::Parameterization::kCentripetal;
+  NoiseReport noise;  ///< the targets' estimated noise
+  fitting::Parameterization parameterization = fitting::Parameterization::kCentripetal;  ///< in force
   double smoothing = 0.0;                ///< as configured (fitting::kAutoSmoothing: automatic)
   double smoothing_lambda = 0.0;         ///< the weight the automatic smoothing chose (0: none)
   double max_target_deviation = 0.0;     ///< largest distance of the path from a target
-  fitting::EndCondition end_condition = fitting::EndCondition::kNatural;
-  AdequacyReport adequacy;
-  curves::SamplingConfig sampling;
-  double max_angle_deg = 0.0;
-  std::size_t poses = 0;
-  double arc_length = 0.0;
+  fitting::EndCondition end_condition = fitting::EndCondition::kNatural;  ///< in force (open curves)
+  AdequacyReport adequacy;  ///< where a target is missing
+  curves::SamplingConfig sampling;  ///< the sampling rules in force
+  double max_angle_deg = 0.0;  ///< the frame-angle rule in force (0: off)
+  std::size_t poses = 0;  ///< poses planned
+  double arc_length = 0.0;  ///< the spline's length
   double max_chord_deviation = 0.0;      ///< between the spline and the chord of consecutive poses
   double min_radius_of_curvature = 0.0;  ///< of the spline (infinite for a straight one)
-  double max_frame_rotation_deg = 0.0, median_frame_rotation_deg = 0.0;  ///< between consecutive poses
+  double max_frame_rotation_deg = 0.0;  ///< the largest rotation between consecutive poses
+  double median_frame_rotation_deg = 0.0;  ///< the median rotation between consecutive poses
   poses::SharpTurnResult sharp_turns;     ///< the guard's findings (only with allow_sharp_turns: else an error)
-  std::string tangent = "forward-difference";
-  std::string normal = "z-axis";
+  std::string tangent = "forward-difference";  ///< the tangent method that ran
+  std::string normal = "z-axis";  ///< the normal source that ran
   std::size_t surface_points = 0;         ///< kSurface: points of the scan
   bool surface_ignored = false;           ///< a scan was given but another normal source was chosen
   double max_projection = 0.0;            ///< kSurface with project_to_surface: the largest move
-  double max_tangent_correction_deg = 0.0;
+  double max_tangent_correction_deg = 0.0;  ///< the largest correction making k perpendicular to b
   std::optional<poses::ClearanceResult> clearance;  ///< with a scene: colliding poses and their clearance
   std::string scene;                               ///< the scene's source
   std::size_t scene_points = 0;                     ///< points the scene's octree was built from (0: a file)
@@ -262,7 +274,7 @@ struct PlanResult {
   /// The clearance stage checks these poses (its indices are this path's rows).
   poses::ToolPath path;
   std::optional<poses::TimingResult> timing;  ///< with PlannerConfig::timing: the profile the times follow
-  PlanReport report;
+  PlanReport report;  ///< what each stage did
 };
 
 /// \brief Runs the pipeline of docs/design.md on `input`: the stages of plan_stages.h, one call each.
