@@ -71,57 +71,85 @@ int cubicRootsInUnit(double c0, double c1, double c2, double c3, std::array<doub
 CubicSpline3::CubicSpline3(std::vector<double> knots, std::vector<Segment> segments, bool closed)
     : knots_(std::move(knots)), segments_(std::move(segments)), closed_(closed) {
   assert(knots_.size() == segments_.size() + 1);
-  const std::size_t n = segments_.size();
-  // Each segment's panels on their own (in parallel), then laid end to end.
-  std::vector<std::vector<std::pair<double, double>>> panels(n);  // (end u, length of the panel)
-  parallelFor(n, threadsForItems(n), [&](std::size_t i) {
-    // p'(h) . p''(h) in the local position u (h = u span): 2 b.c + (6 b.d + 4 c.c) h + 18 c.d h^2 + 18 d.d h^3.
-    const Segment& s = segments_[i];
-    const double w = segmentSpan(i);
-    std::array<double, 3> roots{};
-    const int count = cubicRootsInUnit(2.0 * s.b.dot(s.c), (6.0 * s.b.dot(s.d) + 4.0 * s.c.dot(s.c)) * w,
-                                       18.0 * s.c.dot(s.d) * w * w, 18.0 * s.d.dot(s.d) * w * w * w, roots);
-    std::array<double, 5> cuts{};
-    int n_cuts = 0;
-    cuts[n_cuts++] = 0.0;
-    for (int k = 0; k < count; ++k) cuts[n_cuts++] = roots[k];
-    cuts[n_cuts++] = 1.0;
-    double rough = 0.0;  // the segment's length by one rule per piece: the scale of the tolerance
-    for (int k = 0; k + 1 < n_cuts; ++k) rough += gaussLegendre(i, cuts[k], cuts[k + 1]);
-    const double tolerance = 1e-13 * std::max(rough, std::numeric_limits<double>::min());
-    // Halve a panel until the rule agrees with itself on the halves (at most 2^30 halvings deep).
-    struct Pending {
-      double u0, u1, whole;
-      int depth;
-    };
-    std::vector<Pending> stack;
-    for (int k = n_cuts - 2; k >= 0; --k) stack.push_back({cuts[k], cuts[k + 1], gaussLegendre(i, cuts[k], cuts[k + 1]), 0});
-    while (!stack.empty()) {  // left to right: the stack holds the right halves below the left ones
-      const Pending p = stack.back();
-      stack.pop_back();
-      const double mid = 0.5 * (p.u0 + p.u1);
-      const double left = gaussLegendre(i, p.u0, mid), right = gaussLegendre(i, mid, p.u1);
-      if (std::abs(left + right - p.whole) <= tolerance || p.depth >= 30 || !(mid > p.u0 && mid < p.u1)) {
-        panels[i].emplace_back(mid, left);
-        panels[i].emplace_back(p.u1, right);
-      } else {
-        stack.push_back({mid, p.u1, right, p.depth + 1});
-        stack.push_back({p.u0, mid, left, p.depth + 1});
-      }
-    }
-  });
-  panel_begin_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) panel_begin_[i + 1] = panel_begin_[i] + panels[i].size();
-  panel_end_u_.resize(panel_begin_[n]);
-  panel_length_.resize(panel_begin_[n]);
-  for (std::size_t i = 0; i < n; ++i) {
-    double length = 0.0;
-    for (std::size_t k = 0; k < panels[i].size(); ++k) {
-      length += panels[i][k].second;
-      panel_end_u_[panel_begin_[i] + k] = panels[i][k].first;
-      panel_length_[panel_begin_[i] + k] = length;
+}
+
+void CubicSpline3::appendPanels(std::size_t i, std::vector<double>& end_u, std::vector<double>& length,
+                                std::vector<PendingPanel>& stack) const {
+  // p'(h) . p''(h) in the local position u (h = u span): 2 b.c + (6 b.d + 4 c.c) h + 18 c.d h^2 + 18 d.d h^3.
+  const Segment& s = segments_[i];
+  const double w = segmentSpan(i);
+  std::array<double, 3> roots{};
+  const int count = cubicRootsInUnit(2.0 * s.b.dot(s.c), (6.0 * s.b.dot(s.d) + 4.0 * s.c.dot(s.c)) * w,
+                                     18.0 * s.c.dot(s.d) * w * w, 18.0 * s.d.dot(s.d) * w * w * w, roots);
+  std::array<double, 5> cuts{};
+  int n_cuts = 0;
+  cuts[n_cuts++] = 0.0;
+  // Cut where the speed has a deep minimum (a near-cusp: a V the rule cannot follow); elsewhere the halving
+  // below finds what the rule needs.
+  const double ends = std::max(derivative(i, 0.0).norm(), derivative(i, 1.0).norm());
+  for (int k = 0; k < count; ++k)
+    if (derivative(i, roots[k]).norm() < 0.25 * ends) cuts[n_cuts++] = roots[k];
+  cuts[n_cuts++] = 1.0;
+  // Halve a panel until the rule agrees with itself on the halves (at most 2^30 halvings deep), left to
+  // right: the stack holds the right halves below the left ones.
+  stack.clear();
+  double rough = 0.0;  // the segment's length by one rule per piece: the scale of the tolerance
+  for (int k = n_cuts - 2; k >= 0; --k) {
+    stack.push_back({cuts[k], cuts[k + 1], gaussLegendre(i, cuts[k], cuts[k + 1]), 0});
+    rough += stack.back().whole;
+  }
+  const double tolerance = 1e-13 * std::max(rough, std::numeric_limits<double>::min());
+  double total = 0.0;
+  while (!stack.empty()) {
+    const PendingPanel p = stack.back();
+    stack.pop_back();
+    const double mid = 0.5 * (p.u0 + p.u1);
+    const double left = gaussLegendre(i, p.u0, mid), right = gaussLegendre(i, mid, p.u1);
+    if (std::abs(left + right - p.whole) <= tolerance || p.depth >= 30 || !(mid > p.u0 && mid < p.u1)) {
+      end_u.push_back(p.u1);  // one panel: the rule holds on it, and so on any part of it
+      length.push_back(total += left + right);
+    } else {
+      stack.push_back({mid, p.u1, right, p.depth + 1});
+      stack.push_back({p.u0, mid, left, p.depth + 1});
     }
   }
+}
+
+const CubicSpline3::ArcPanels& CubicSpline3::arcPanels() const {
+  std::call_once(arc_panels_->built, [this] {
+    // Contiguous runs of segments on their own (in parallel, no allocation per segment), laid end to end.
+    const std::size_t n = segments_.size();
+    const std::size_t runs = n < 4096 ? 1 : 64;
+    struct Run {
+      std::vector<std::size_t> count;  // panels of each segment of the run
+      std::vector<double> end_u, length;
+    };
+    std::vector<Run> run(runs);
+    parallelFor(runs, runs > 1 ? 0 : 1, [&](std::size_t r) {
+      std::vector<PendingPanel> stack;
+      const std::size_t segments_here = n * (r + 1) / runs - n * r / runs;
+      run[r].count.reserve(segments_here);
+      run[r].end_u.reserve(segments_here + segments_here / 2);
+      run[r].length.reserve(segments_here + segments_here / 2);
+      for (std::size_t i = n * r / runs; i < n * (r + 1) / runs; ++i) {
+        const std::size_t before = run[r].end_u.size();
+        appendPanels(i, run[r].end_u, run[r].length, stack);
+        run[r].count.push_back(run[r].end_u.size() - before);
+      }
+    });
+    ArcPanels& out = *arc_panels_;
+    out.begin.assign(n + 1, 0);
+    std::size_t i = 0;
+    for (const Run& r : run)
+      for (const std::size_t c : r.count) out.begin[i + 1] = out.begin[i] + c, ++i;
+    out.end_u.reserve(out.begin[n]);
+    out.length.reserve(out.begin[n]);
+    for (const Run& r : run) {
+      out.end_u.insert(out.end_u.end(), r.end_u.begin(), r.end_u.end());
+      out.length.insert(out.length.end(), r.length.begin(), r.length.end());
+    }
+  });
+  return *arc_panels_;
 }
 
 std::size_t CubicSpline3::segmentAt(double t) const {
@@ -187,13 +215,14 @@ double CubicSpline3::gaussLegendre(std::size_t i, double u0, double u1) const {
 }
 
 double CubicSpline3::arcLength(std::size_t i, double u) const {
-  const auto first = panel_end_u_.begin() + static_cast<std::ptrdiff_t>(panel_begin_[i]);
-  const auto last = panel_end_u_.begin() + static_cast<std::ptrdiff_t>(panel_begin_[i + 1]);
-  if (u >= 1.0) return panel_length_[panel_begin_[i + 1] - 1];
+  const ArcPanels& a = arcPanels();
+  if (u >= 1.0) return a.length[a.begin[i + 1] - 1];
+  const auto first = a.end_u.begin() + static_cast<std::ptrdiff_t>(a.begin[i]);
+  const auto last = a.end_u.begin() + static_cast<std::ptrdiff_t>(a.begin[i + 1]);
   const auto panel = std::upper_bound(first, last, u);  // the panel that holds u
   if (panel == first) return gaussLegendre(i, 0.0, u);
-  const auto k = static_cast<std::size_t>(panel - panel_end_u_.begin());
-  return panel_length_[k - 1] + gaussLegendre(i, panel_end_u_[k - 1], u);
+  const auto k = static_cast<std::size_t>(panel - a.end_u.begin());
+  return a.length[k - 1] + gaussLegendre(i, a.end_u[k - 1], u);
 }
 
 double CubicSpline3::length() const {

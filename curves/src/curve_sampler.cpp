@@ -114,7 +114,9 @@ std::vector<CurveSample> sampleParts(const CubicSpline3& spline, const std::vect
   // Segment lengths in parallel; where each segment starts (arc length, first sample) summed in order.
   std::vector<double> length(segments), before(segments);
   std::vector<std::size_t> first(segments + 1, 0);
-  parallelFor(segments, threadsForItems(segments), [&](std::size_t i) { length[i] = spline.arcLength(i); });
+  // Lookups once the spline's arc-length panels exist; the first one builds them (in parallel) out here, not
+  // inside a parallel loop where the build would run on one thread.
+  for (std::size_t i = 0; i < segments; ++i) length[i] = spline.arcLength(i);
   double total = 0.0;
   for (std::size_t i = 0; i < segments; ++i) {
     before[i] = total;

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/message_text.h"
 #include "spacecurve/io/signal_cleanup.h"
 
 namespace spacecurve::io {
@@ -81,31 +82,31 @@ void checkOutputPath(const std::string& path, const std::vector<std::string>& in
   if (path.empty()) throw OutputError("output path is empty; expected a file name");
   std::error_code ec;
   const std::string target = followLinks(path);
-  const std::string via = target == path ? "" : " (the target of the link " + path + ")";
+  const std::string via = target == path ? "" : " (the target of the link " + shownPath(path) + ")";
   const fs::path folder = folderOf(target);
   if (writtenInPlace(path)) return;  // a device or FIFO: not replaced, so neither a folder nor an input matters
   if (!fs::is_directory(folder, ec))
-    throw OutputError(path + ": folder '" + folder.string() + "'" + via + " does not exist; expected an existing folder");
+    throw OutputError(shownPath(path) + ": folder '" + shownPath(folder.string()) + "'" + via + " does not exist; expected an existing folder");
   struct stat st {};
   if (statFollowing(path, st)) {
-    if (S_ISDIR(st.st_mode)) throw OutputError(path + ": is a folder; expected a file name");
+    if (S_ISDIR(st.st_mode)) throw OutputError(shownPath(path) + ": is a folder; expected a file name");
     if (*refusedType(st.st_mode) != '\0')
-      throw OutputError(path + ": is " + refusedType(st.st_mode) + via +
+      throw OutputError(shownPath(path) + ": is " + refusedType(st.st_mode) + via +
                         "; expected a regular file, a new file name, a character device or a FIFO");
   }
   for (const auto& input : inputs)
     if (!input.empty() && sameFile(path, input))
-      throw OutputError(path + ": is the input file; expected an output that does not overwrite an input");
+      throw OutputError(shownPath(path) + ": is the input file; expected an output that does not overwrite an input");
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(followLinks(path_)) {
   struct stat st {};
   if (statFollowing(path_, st)) {
     if (*refusedType(st.st_mode) != '\0')
-      throw OutputError(path_ + ": is " + refusedType(st.st_mode) + "; expected a regular file, a character device or a FIFO");
+      throw OutputError(shownPath(path_) + ": is " + refusedType(st.st_mode) + "; expected a regular file, a character device or a FIFO");
     if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {  // cannot be replaced: written in place
       fd_ = ::open(path_.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
-      if (fd_ < 0) throw OutputError(path_ + ": cannot be opened for writing: " + errorText(errno) + "; expected a writable file");
+      if (fd_ < 0) throw OutputError(shownPath(path_) + ": cannot be opened for writing: " + errorText(errno) + "; expected a writable file");
       buffer_.setFd(fd_);
       return;
     }
@@ -117,12 +118,12 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(follo
   const std::string pattern = (folderOf(target_) / ("." + fs::path(target_).filename().string() + ".tmp-XXXXXX")).string();
   temp_path_ = createTemporaryFile(pattern);
   if (temp_path_.empty())
-    throw OutputError(path_ + ": cannot create a temporary file beside it: " + std::strerror(errno) + "; expected a writable folder");
+    throw OutputError(shownPath(path_) + ": cannot create a temporary file beside it: " + std::strerror(errno) + "; expected a writable folder");
   fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
   if (fd_ < 0) {
     const int error = errno;
     removeTemporaryFile(temp_path_);
-    throw OutputError(path_ + ": cannot open a temporary file for writing: " + std::strerror(error) + "; expected a writable folder");
+    throw OutputError(shownPath(path_) + ": cannot open a temporary file for writing: " + std::strerror(error) + "; expected a writable folder");
   }
   buffer_.setFd(fd_);
 }
@@ -143,8 +144,8 @@ void AtomicFile::finish() {
   const bool closed = ::close(fd_) == 0;  // NFS reports some write errors only here
   if (!closed && error == 0) error = errno;
   fd_ = -1;
-  if (!written || !closed) throw OutputError(path_ + ": write failed (" + errorText(error) + "); expected room for the whole file");
-  if (!synced) throw OutputError(path_ + ": cannot sync the finished file to disk: " + std::strerror(error) + "; expected a working disk");
+  if (!written || !closed) throw OutputError(shownPath(path_) + ": write failed (" + errorText(error) + "); expected room for the whole file");
+  if (!synced) throw OutputError(shownPath(path_) + ": cannot sync the finished file to disk: " + std::strerror(error) + "; expected a working disk");
   finished_ = true;
 }
 
@@ -163,7 +164,7 @@ void AtomicFile::commit() {
     ::chmod(temp_path_.c_str(), newFileMode());
   }
   if (!publishTemporaryFile(temp_path_, target_))
-    throw OutputError(path_ + ": cannot rename the finished file into place: " + std::strerror(errno) + "; expected a writable folder");
+    throw OutputError(shownPath(path_) + ": cannot rename the finished file into place: " + std::strerror(errno) + "; expected a writable folder");
   committed_ = true;
 }
 

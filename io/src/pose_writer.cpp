@@ -57,10 +57,7 @@ PoseFormat choosePoseFormat(const std::string& path, const std::string& format_n
   if (const auto format = poseFormatFromExtension(path)) return *format;
   // The path as given when it is printable and of a sane length (found by fuzz_options: a 636-byte name of
   // control bytes made a message of 700), else cut and escaped.
-  const bool plain = path.size() <= 200 && std::all_of(path.begin(), path.end(), [](char c) {
-                       return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f;
-                     });
-  throw ConfigError((plain ? path : shortened(path)) + ": unknown extension " +
+  throw ConfigError(shownPath(path) + ": unknown extension " +
                     echoed(std::filesystem::path(path).extension().string()) +
                     " for poses; expected .csv .json .pcd .ply .src .mod .script, or `format`");
 }

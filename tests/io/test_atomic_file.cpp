@@ -75,6 +75,28 @@ TEST_F(AtomicFileTest, CheckOutputPathRejectsMissingFolderFolderAndInput) {
 
 // Issue 17: `--report /dev/full` as root turned /dev/full into a 3 KB JSON file (the temporary file was
 // created in /dev and renamed over the node). A character device is written in place and stays a device.
+// An output path of kilobytes and control bytes in a folder that does not exist was echoed whole, twice
+// (fuzz_options: a 2,670-byte value gave a 4,100-character message): cut and escaped, one line.
+TEST_F(AtomicFileTest, AHugeControlBytePathIsNamedOnOneShortLine) {
+  const std::string folder = "no\nsuch" + std::string(2000, '7') + "\x01";
+  try {
+    checkOutputPath(folder + "/out.csv", {});
+    ADD_FAILURE() << "a missing folder was taken";
+  } catch (const OutputError& e) {
+    const std::string what = e.what();
+    EXPECT_LT(what.size(), 300u) << what;
+    EXPECT_NE(what.find("does not exist; expected an existing folder"), std::string::npos) << what;
+    EXPECT_NE(what.find("no\\x0asuch777"), std::string::npos) << what;  // the start, escaped
+    for (const char c : what) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20) << what;
+  }
+  // A plain path of a sane length is shown as given.
+  try {
+    checkOutputPath((dir_ / "missing" / "out.csv").string(), {});
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind((dir_ / "missing" / "out.csv").string() + ": folder '", 0), 0u) << e.what();
+  }
+}
+
 TEST_F(AtomicFileTest, ACharacterDeviceIsWrittenInPlaceAndStaysADevice) {
   if (!makeNode("null", S_IFCHR, 1, 3) || !makeNode("full", S_IFCHR, 1, 7)) GTEST_SKIP() << "mknod needs root";
   const std::string null = (dir_ / "null").string(), full = (dir_ / "full").string();

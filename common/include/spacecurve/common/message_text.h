@@ -32,6 +32,14 @@ inline std::string shortened(std::string_view text, const char* quote = "") {
   return out + quote;
 }
 
+/// \brief A file name for a message: as given when it is printable and at most 200 characters, else
+/// shortened() (a path of control bytes or kilobytes stays one short line; found by fuzz_options).
+inline std::string shownPath(std::string_view path) {
+  bool plain = path.size() <= 200;
+  for (const char c : path) plain = plain && static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f;
+  return plain ? std::string(path) : shortened(path);
+}
+
 /// \brief shortened() in single quotes: `'x5'`, `'9999...' (10000000 bytes)`.
 inline std::string echoed(std::string_view text) { return shortened(text, "'"); }
 

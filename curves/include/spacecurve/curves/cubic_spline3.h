@@ -3,6 +3,8 @@
 /// \brief A piecewise cubic space curve: the spline the paper fits through the target points.
 
 #include <cstddef>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include <Eigen/Core>
@@ -59,7 +61,7 @@ class CubicSpline3 {
   /// Curvature `|p' x p''| / |p'|^3` at local position `u` of segment `i` (0 where `p'` vanishes).
   double curvature(std::size_t i, double u) const;
   /// \brief Arc length of segment `i` from its start to local position `u`.
-  /// \details Built once per segment: the segment is cut at the stationary points of the speed `|p'|` (the
+  /// \details Built once per segment, on the first query: the segment is cut at the stationary points of the speed `|p'|` (the
   /// roots of `p' . p''`) and then halved where an 8-point Gauss-Legendre rule and the rule on both halves
   /// differ by more than 1e-13 of the segment's length; `arcLength` adds the panels before `u` and the rule on
   /// the panel that holds it. A single rule over the segment was off by up to 1e-4 of a segment where the speed
@@ -72,10 +74,24 @@ class CubicSpline3 {
   std::vector<double> knots_;
   std::vector<Segment> segments_;
   bool closed_ = false;
-  // The arc-length panels: those of segment i are [panel_begin_[i], panel_begin_[i + 1]) in panel_end_u_ (the
-  // local position where each ends) and panel_length_ (the arc length from the segment's start to its end).
-  std::vector<std::size_t> panel_begin_;
-  std::vector<double> panel_end_u_, panel_length_;
+  // The arc-length panels, built on the first arc-length query (splines made only to be evaluated, as the
+  // smoothing spline's trial fits, never pay for them) and shared by copies: those of segment i are
+  // [begin[i], begin[i + 1]) in end_u (the local position where each ends) and length (the arc length from
+  // the segment's start to its end).
+  struct ArcPanels {
+    std::once_flag built;
+    std::vector<std::size_t> begin;
+    std::vector<double> end_u, length;
+  };
+  std::shared_ptr<ArcPanels> arc_panels_ = std::make_shared<ArcPanels>();
+  const ArcPanels& arcPanels() const;
+  struct PendingPanel {
+    double u0, u1, whole;  // local positions, and the rule over them
+    int depth;             // halvings so far
+  };
+  /// Segment i's panels appended to `end_u` and `length` (from the segment's start); `stack` is scratch.
+  void appendPanels(std::size_t i, std::vector<double>& end_u, std::vector<double>& length,
+                    std::vector<PendingPanel>& stack) const;
   double gaussLegendre(std::size_t i, double u0, double u1) const;
 };
 
