@@ -16,6 +16,8 @@ const std::map<std::string, std::string>& renamed() {
       {"ply", "--ply-format"},
       {"distance_threshold", "--threshold"},
       {"axis_prior_max_angle_deg", "--prior-angle"},
+      {"min_inlier_fraction", "--min-inliers"},
+      {"choice.point", "--cylinder-near"},
   };
   return kRenamed;
 }
@@ -25,7 +27,9 @@ const std::map<std::string, std::string>& renamed() {
 std::string flagFor(const CLI::App& command, const std::string& parameter) {
   const std::string last = parameter.substr(parameter.rfind('.') == std::string::npos ? 0 : parameter.rfind('.') + 1);
   std::string flag;
-  if (const auto it = renamed().find(last); it != renamed().end()) {
+  if (const auto whole = renamed().find(parameter); whole != renamed().end()) {
+    flag = whole->second;
+  } else if (const auto it = renamed().find(last); it != renamed().end()) {
     flag = it->second;
   } else {
     flag = "--" + last;

@@ -105,9 +105,12 @@ void CubicSpline3::appendPanels(std::size_t i, std::vector<double>& end_u, std::
     stack.pop_back();
     const double mid = 0.5 * (p.u0 + p.u1);
     const double left = gaussLegendre(i, p.u0, mid), right = gaussLegendre(i, mid, p.u1);
-    if (std::abs(left + right - p.whole) <= tolerance || p.depth >= 30 || !(mid > p.u0 && mid < p.u1)) {
-      end_u.push_back(p.u1);  // one panel: the rule holds on it, and so on any part of it
-      length.push_back(total += left + right);
+    // Written so that NaN (a segment of non-finite coefficients) stops at once instead of halving 2^30 times.
+    if (!(std::abs(left + right - p.whole) > tolerance) || p.depth >= 30 || !(mid > p.u0 && mid < p.u1)) {
+      // One panel: the rule holds on it, and so on any part of it. Its rule over the whole panel is what a
+      // query at its end computes, so arcLength is continuous across panel ends.
+      end_u.push_back(p.u1);
+      length.push_back(total += p.whole);
     } else {
       stack.push_back({mid, p.u1, right, p.depth + 1});
       stack.push_back({p.u0, mid, left, p.depth + 1});
@@ -119,7 +122,7 @@ const CubicSpline3::ArcPanels& CubicSpline3::arcPanels() const {
   std::call_once(arc_panels_->built, [this] {
     // Contiguous runs of segments on their own (in parallel, no allocation per segment), laid end to end.
     const std::size_t n = segments_.size();
-    const std::size_t runs = n < 4096 ? 1 : 64;
+    const std::size_t runs = n < 65536 ? 1 : 2048;  // parallelFor goes parallel past 1024 items
     struct Run {
       std::vector<std::size_t> count;  // panels of each segment of the run
       std::vector<double> end_u, length;

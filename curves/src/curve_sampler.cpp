@@ -67,6 +67,7 @@ void checkPoseCount(const std::vector<int>& parts) {
 std::vector<int> partsPerSegment(const CubicSpline3& spline, const SamplingConfig& config) {
   config.validate();
   std::vector<int> parts(spline.segmentCount(), config.subdivisions);
+  (void)spline.length();  // builds the arc-length panels here (in parallel), not inside the loop below
   parallelFor(spline.segmentCount(), threadsForItems(spline.segmentCount()), [&](std::size_t i) {  // each segment on its own
     const double length = spline.arcLength(i);
     const auto capped = [](double count) { return static_cast<int>(std::min(std::ceil(count), 1e6)); };

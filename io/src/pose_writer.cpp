@@ -74,13 +74,13 @@ void ExportConfig::validate() const {
   if (!isRobotProgram(format) && tool.tcp_offset != 0.0)
     throw ConfigError("tcp_offset", std::string("a ") + toString(format) +
                       " file keeps the planned points; expected a robot program (.src .mod .script)");
-  if (!std::isfinite(speed) || speed < 0.0) throw ConfigError("speed", "not a number >= 0; expected a number > 0, or 0 for none");
-  if (!std::isfinite(accel) || accel < 0.0) throw ConfigError("accel", "not a number >= 0; expected a number > 0, or 0 for none");
+  if (!std::isfinite(speed) || speed < 0.0) throw ConfigError("speed", std::to_string(speed) + " is not a speed; expected a number > 0, or 0 for none");
+  if (!std::isfinite(accel) || accel < 0.0) throw ConfigError("accel", std::to_string(accel) + " is not an acceleration; expected a number > 0, or 0 for none");
   if ((format == PoseFormat::kPcd || format == PoseFormat::kPly) && (speed > 0.0 || accel > 0.0))
     throw ConfigError("speed", std::string("a ") + toString(format) +
                       " file carries no times; expected csv, json or a robot program");
   if (!std::isfinite(frame_length) || frame_length < 0.0)
-    throw ConfigError("frame_length", "expected a number >= 0");
+    throw ConfigError("ExportConfig::frame_length: not a number >= 0; expected a number >= 0");
   if (program_name.empty() || !std::isalpha(static_cast<unsigned char>(program_name[0])))
     throw ConfigError("program_name", echoed(program_name) + "; expected a name starting with a letter");
 }

@@ -52,10 +52,8 @@ bool refineParts(const std::vector<poses::Pose>& poses, const std::vector<curves
       throw DataError("consecutive frames in target interval " + std::to_string(i) + " turn by " +
                       std::to_string(worst[i] * max_angle_deg) + " degrees even " + std::to_string(parts[i]) +
                       " parts apart (a kink); expected `smoothing` or a larger `max_angle_deg`");
-    // Grown by the turn's excess, but not past 10^4 in one round: a kink then fails at 10^4 parts, not after a
-    // round of 18 x 10^4 (a fuzzed input of 37 points took 15 s).
-    const int wanted = static_cast<int>(std::min(std::ceil(parts[i] * std::max(1.2, 1.05 * worst[i])), 1e4));
-    parts[i] = std::max(parts[i] + 1, wanted);
+    const int wanted = static_cast<int>(std::min(std::ceil(parts[i] * std::max(1.2, 1.05 * worst[i])), 1e6));
+    parts[i] = std::min(std::max(parts[i] + 1, wanted), 1000000);
   }
   return ok;
 }

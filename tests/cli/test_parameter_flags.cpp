@@ -96,6 +96,8 @@ TEST(ParameterFlags, BackquotedParametersBecomeTheCommandsOptions) {
   EXPECT_EQ(flagFor(*cli->plan, "noise_dimensions"), "");  // no option sets it
   EXPECT_EQ(flagFor(*cli->convert, "pcd"), "--pcd-format");
   EXPECT_EQ(flagFor(*cli->fit, "distance_threshold"), "--threshold");
+  EXPECT_EQ(flagFor(*cli->fit, "min_inlier_fraction"), "--min-inliers");
+  EXPECT_EQ(flagFor(*cli->plan, "choice.point"), "--cylinder-near");
   EXPECT_EQ(withFlags(*cli->plan, "`speed`: 0 is not a speed; expected `smoothing` or a larger `max_angle_deg`, not `noise_dimensions`"),
             "--speed: 0 is not a speed; expected --smoothing or a larger --max-angle, not `noise_dimensions`");
   EXPECT_EQ(withFlags(*cli->plan, "an odd ` quote"), "an odd ` quote");

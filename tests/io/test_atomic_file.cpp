@@ -92,6 +92,7 @@ TEST_F(AtomicFileTest, AHugeControlBytePathIsNamedOnOneShortLine) {
   // A plain path of a sane length is shown as given.
   try {
     checkOutputPath((dir_ / "missing" / "out.csv").string(), {});
+    ADD_FAILURE() << "a missing folder was taken";
   } catch (const OutputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind((dir_ / "missing" / "out.csv").string() + ": folder '", 0), 0u) << e.what();
   }
