@@ -140,10 +140,9 @@ TEST(OptionChecks, EveryOptionEchoesAHostileValueOnOneShortLine) {
       for (const std::string& value : values) {
         SCOPED_TRACE(command->get_name() + " --" + opt->get_lnames().front() + " " + ::testing::PrintToString(value.substr(0, 20)));
         auto cli = makeCliApp();
-        std::vector<std::string> argv = {"spacecurve", command->get_name(), "in.csv"};
-        if (command->get_name() == "convert") argv.emplace_back("out.pcd");
-        if (command->get_name() == "render") argv.insert(argv.end(), {"-o", "p.png"});
-        argv.push_back("--" + opt->get_lnames().front() + "=" + value);
+        std::vector<std::string> argv = {"spacecurve"};
+        const std::vector<std::string> args = withRequired({command->get_name(), "--" + opt->get_lnames().front(), ""}, value);
+        argv.insert(argv.end(), args.begin(), args.end());
         std::vector<char*> pointers;
         for (auto& a : argv) pointers.push_back(a.data());
         std::string line;

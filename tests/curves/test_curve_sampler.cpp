@@ -179,6 +179,18 @@ TEST(CurveSampler, StepAndChordToleranceHoldOnACircle) {
   EXPECT_THROW(CurveSampler(SamplingConfig{0, 0.0, 0.0}), ConfigError);
 }
 
+// Arc length of segment i by a composite Simpson rule of n panels over |p'(u)| (independent of the spline's own
+// quadrature): the truth of the arc-length tests below.
+double simpsonArc(const CubicSpline3& spline, std::size_t i, int n) {
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double u0 = static_cast<double>(k) / n, u1 = static_cast<double>(k + 1) / n;
+    sum += (u1 - u0) / 6 *
+           (spline.derivative(i, u0).norm() + 4 * spline.derivative(i, 0.5 * (u0 + u1)).norm() + spline.derivative(i, u1).norm());
+  }
+  return sum * spline.segmentSpan(i);
+}
+
 // The semicubical parabola x = t^2, y = t^3 (t = 2u - 1) has a cusp at u = 1/2, where p' vanishes, and the
 // closed-form arc length s(t) = ((4 + 9 t^2)^{3/2} - 8) / 27 from t = 0. One Gauss-Legendre rule over the
 // segment integrated the speed's V badly, and sampling by arc length then skipped the cusp: a fuzzed
@@ -211,14 +223,7 @@ TEST(CubicSpline3, ArcLengthIsExactThroughACusp) {
   }
   // A near-cusp (|p'| >= 1e-6): against a composite Simpson rule of 2 x 10^5 panels.
   const CubicSpline3 near = cuspSegment(1e-6);
-  double simpson = 0.0;
-  const int n = 200000;
-  for (int k = 0; k < n; ++k) {
-    const double u0 = static_cast<double>(k) / n, u1 = static_cast<double>(k + 1) / n;
-    simpson += (u1 - u0) / 6 *
-               (near.derivative(0, u0).norm() + 4 * near.derivative(0, 0.5 * (u0 + u1)).norm() + near.derivative(0, u1).norm());
-  }
-  EXPECT_NEAR(near.arcLength(0), simpson, 1e-9);
+  EXPECT_NEAR(near.arcLength(0), simpsonArc(near, 0, 200000), 1e-9);
 }
 
 // Every segment of a spline through the bundled Table 1 targets in file order (near-duplicates make short
@@ -229,14 +234,8 @@ TEST(CubicSpline3, ArcLengthAgreesWithAFineSimpsonRuleOnEverySegmentOfTable1) {
   const CubicSpline3 spline = fitting::interpolateSpline(targets, {fitting::Parameterization::kCentripetal, false});
   ASSERT_EQ(spline.segmentCount(), targets.size() - 1);
   for (std::size_t i = 0; i < spline.segmentCount(); ++i) {
-    const int n = 10000;
-    double simpson = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const double u0 = static_cast<double>(k) / n, u1 = static_cast<double>(k + 1) / n;
-      simpson += (u1 - u0) / 6 *
-                 (spline.derivative(i, u0).norm() + 4 * spline.derivative(i, 0.5 * (u0 + u1)).norm() + spline.derivative(i, u1).norm());
-    }
-    EXPECT_NEAR(spline.arcLength(i), simpson * spline.segmentSpan(i), 1e-9 * std::max(1.0, simpson)) << "segment " << i;
+    const double simpson = simpsonArc(spline, i, 10000);
+    EXPECT_NEAR(spline.arcLength(i), simpson, 1e-9 * std::max(1.0, simpson)) << "segment " << i;
   }
 }
 
@@ -250,14 +249,7 @@ TEST(CubicSpline3, ArcLengthHoldsOverManySegmentsAndIsNaNForNonFiniteOnes) {
   const CubicSpline3 spline = fitting::interpolateSpline(helix, {fitting::Parameterization::kChordLength, false});
   ASSERT_EQ(spline.segmentCount(), 70000u);
   for (std::size_t i = 0; i < spline.segmentCount(); i += 997) {
-    double simpson = 0.0;
-    const int n = 200;
-    for (int k = 0; k < n; ++k) {
-      const double u0 = static_cast<double>(k) / n, u1 = static_cast<double>(k + 1) / n;
-      simpson += (u1 - u0) / 6 *
-                 (spline.derivative(i, u0).norm() + 4 * spline.derivative(i, 0.5 * (u0 + u1)).norm() + spline.derivative(i, u1).norm());
-    }
-    EXPECT_NEAR(spline.arcLength(i), simpson * spline.segmentSpan(i), 1e-12) << "segment " << i;
+    EXPECT_NEAR(spline.arcLength(i), simpsonArc(spline, i, 200), 1e-12) << "segment " << i;
     for (int k = 1; k <= 64; ++k) EXPECT_LT(spline.arcLength(i, (k - 1) / 64.0), spline.arcLength(i, k / 64.0)) << i;
   }
   const double truth = 70000 * dt * std::hypot(r, pitch / (2 * M_PI));
