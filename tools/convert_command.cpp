@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/common/message_text.h"
 #include "spacecurve/io/atomic_file.h"
 #include "spacecurve/io/point_table.h"
 #include "spacecurve/io/point_writer.h"
@@ -73,7 +74,7 @@ CLI::App* addConvertCommand(CLI::App& app, ConvertOptions& o) {
 
 void runConvert(const ConvertOptions& o) {
   if (!io::isPointFileExtension(o.output))
-    throw OutputError(o.output + ": unknown extension; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
+    throw OutputError(shownPath(o.output) + ": unknown extension; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
   const std::string ext = extensionOf(o.output);
   checkEncodingOptions(o, ext);
   io::WriteOptions write;

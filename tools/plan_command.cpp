@@ -197,7 +197,7 @@ void checkPlanOptions(PlanOptions& o) {
   if (!o.output.empty()) io::checkOutputPath(o.output, {o.input, o.surface_cloud});
   if (!o.report.empty()) io::checkOutputPath(o.report, {o.input, o.surface_cloud});
   if (!o.output.empty() && !o.report.empty() && io::sameFile(o.output, o.report))
-    throw OutputError(o.report + ": --report is the same file as --output; expected two files");
+    throw OutputError(shownPath(o.report) + ": --report is the same file as --output; expected two files");
   checkClearanceOptions(o.clearance, {o.input, o.surface_cloud}, {o.output, o.report});
   checkPlanPng(o.png, {o.input, o.surface_cloud}, {o.output, o.report});
 }

@@ -135,7 +135,7 @@ PointTable readPointTable(const std::string& path, const ReadOptions& options) {
 std::vector<std::string> writePointTable(const PointTable& table, const std::string& path, const WriteOptions& options) {
   const std::string ext = extensionOf(path);
   if (!isPointFileExtension(path))
-    throw OutputError(path + ": unknown extension " + echoed(ext) + "; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
+    throw OutputError(shownPath(path) + ": unknown extension " + echoed(ext) + "; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
   std::vector<std::string> lost;
   const bool binary = ext == ".pcd" || ext == ".ply";
   const PointTable stored = binary && table.from_text ? narrowed(table, path) : PointTable{};

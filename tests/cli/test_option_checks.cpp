@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_app.h"
+#include "convert_command.h"
 #include "cylinder_options.h"
 #include "error_line.h"
 #include "option_checks.h"
@@ -164,6 +165,20 @@ TEST(OptionChecks, EveryOptionEchoesAHostileValueOnOneShortLine) {
       }
     }
   EXPECT_GT(checked, 100u);  // most options refuse most of these values
+}
+
+// A positional output name with a newline was echoed raw by convert (a two-line message; the review of the
+// echo fix): shown escaped, on one line.
+TEST(OptionChecks, AnOutputNameWithANewlineIsEchoedOnOneLine) {
+  ConvertOptions o;
+  o.input = "in.csv";
+  o.output = "a\nb.bad";
+  try {
+    runConvert(o);
+    ADD_FAILURE() << "an unknown extension was taken";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()), "a\\x0ab.bad: unknown extension; expected .csv, .txt, .tsv, .xyz, .pcd or .ply");
+  }
 }
 
 }  // namespace
