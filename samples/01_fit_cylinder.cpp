@@ -3,7 +3,9 @@
 // (the scan is not in this repository: PCL publishes it as test/table_scene_mug_stereo_textured.pcd in
 // PointCloudLibrary/pcl, https://github.com/PointCloudLibrary/pcl)
 // The table and the wall are removed first (fitting::removeDominantPlanes), then the cylinder is fitted
-// to what is left; the mug's radius is 0.0393 m.
+// to what is left, seen from the camera: the mug's outer wall, radius 0.0414 m (its camera-facing points lie
+// 41-42 mm from the axis; its inside, seen through the opening, 35-36 mm: without the viewpoint one fit of
+// both gives 0.0386 m).
 #include <cstdio>
 
 #include <pcl/ModelCoefficients.h>
@@ -35,6 +37,9 @@ int main(int argc, char** argv) {
   seg.setInputCloud(cloud);
   seg.setIndices(rest);
   seg.setRadiusLimits(0.0, 0.1);  // a mug, not the room
+  // The camera: an organized cloud's sensor origin. The mug's inside, seen through its opening, faces away
+  // from it and is not the mug's outer wall.
+  seg.setViewPoint(cloud->sensor_origin_[0], cloud->sensor_origin_[1], cloud->sensor_origin_[2]);
   pcl::PointIndices inliers;
   pcl::ModelCoefficients c;  // SACMODEL_CYLINDER's layout: point on axis, axis direction, radius
   seg.segment(inliers, c);

@@ -19,15 +19,15 @@ if(SPACECURVE_BUILD_TESTS)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(example_00_quick_start PROPERTIES PASS_REGULAR_EXPRESSION
     "first p: +23\\.67[0-9]* +-39\\.03[0-9]* +-66\\.89[0-9]*, b: +0\\.51[0-9]* +-0\\.85[0-9]* .*52 targets, 520 poses.*example-exited-0")
-  # The mug: radius 0.0389 m since issue 19's scan extraction (0.0393 before; tests/fitting/test_mug_scene.cpp
-  # holds 0.037-0.041), axis along the table's normal. The
+  # The mug seen from the camera: its outer wall, radius 0.0414 m (0.0389 before, a fit of the wall and the
+  # inside seen through the opening; tests/fitting/test_mug_scene.cpp holds both). The
   # scan is not in the repository: read from SPACECURVE_DATA_DIR (../shared/data beside the source tree),
   # skipped (77) where absent.
   set(mug ${SPACECURVE_DATA_DIR}/table_scene_mug_stereo_textured.pcd)
   add_test(NAME example_01_fit_cylinder COMMAND sh -c
     "if [ ! -f '${mug}' ]; then echo 'skipped: ${mug} is absent (PCL publishes it as test/table_scene_mug_stereo_textured.pcd in PointCloudLibrary/pcl)'; exit 77; fi; \"$<TARGET_FILE:01_fit_cylinder>\" '${mug}' && echo example-exited-0")
   set_tests_properties(example_01_fit_cylinder PROPERTIES SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION
-    "points 307200, planes removed 2, cylinder radius 0\\.0(38[7-9]|39[0-4]) m.*example-exited-0")
+    "points 307200, planes removed 2, cylinder radius 0\\.04(0[8-9]|1[0-8]) m.*example-exited-0")
   # Table 1: 62 points, the 1 outlier, 9 duplicate pairs, 52 targets on a closed curve (the paper's data).
   add_test(NAME example_02_order_and_spline COMMAND sh -c "\"$<TARGET_FILE:02_order_and_spline>\" ${samples}/seed_table1.tsv && echo example-exited-0")
   set_tests_properties(example_02_order_and_spline PROPERTIES PASS_REGULAR_EXPRESSION

@@ -38,7 +38,8 @@ spacecurve_test(test_fitting
   fitting/test_cylinder_fit_scales.cpp
   fitting/test_cylinder_segmentation.cpp
   fitting/test_mug_scene.cpp
-  fitting/test_fit_cylinders.cpp)
+  fitting/test_fit_cylinders.cpp
+  fitting/test_cup_and_stack.cpp)
 find_package(PCL 1.12 REQUIRED COMPONENTS segmentation)
 target_link_libraries(test_fitting PRIVATE ${PCL_SEGMENTATION_LIBRARIES})
 # Issue 19 on the mOSD scenes, with the benchmark's scoring (tools/bench/osd_scenes.h); the data are read from
@@ -145,7 +146,8 @@ spacecurve_test(test_cli
   cli/test_outputs_and_signals.cpp
   cli/test_cli_sharp_turns.cpp
   cli/test_cli_programs.cpp
-  cli/test_cli_robot.cpp)
+  cli/test_cli_robot.cpp
+  cli/test_cli_viewpoint.cpp)
 add_dependencies(test_cli spacecurve_cli)
 # test_option_checks parses with the program's own CLI::App (tools/cli_app.h).
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json spacecurve_cli_options

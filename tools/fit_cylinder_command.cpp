@@ -1,6 +1,7 @@
 #include "fit_cylinder_command.h"
 
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include <fmt/format.h>
@@ -106,6 +107,8 @@ nlohmann::ordered_json fitJson(const FitCylinderOptions& o, const io::PointSet& 
   j["planes_removed"] = nlohmann::ordered_json::array();
   for (const auto& p : planes.planes)
     j["planes_removed"].push_back({{"normal", vec(p.normal)}, {"offset", p.offset}, {"inliers", p.inliers}});
+  j["viewpoint"] =
+      config.viewpoint ? nlohmann::ordered_json(vec(*config.viewpoint)) : nlohmann::ordered_json();
   j["hypotheses"] = fits.front().hypotheses;
   j["seed"] = config.seed;
   return j;
@@ -131,6 +134,16 @@ void writeText(const std::string& output, const std::string& text) {
     file.stream() << text;
     file.commit();
   }
+}
+
+// --viewpoint: "auto" (the file's sensor origin: a PCD's VIEWPOINT, or the origin of an organized cloud,
+// PCL's default sensor origin), "none", or x,y,z.
+std::optional<Eigen::Vector3d> viewpointOf(const std::string& text, const io::PointSet& input) {
+  if (text == "none") return std::nullopt;
+  if (text != "auto") return parseVector(text, "--viewpoint");
+  if (input.viewpoint) return input.viewpoint;
+  if (input.organized) return Eigen::Vector3d::Zero();
+  return std::nullopt;
 }
 
 }  // namespace
@@ -169,6 +182,11 @@ CLI::App* addFitCylinderCommand(CLI::App& app, FitCylinderOptions& o) {
   cmd->add_option("--plane-threshold", o.planes.distance_threshold,
                   "Plane inlier distance; 0 = 0.5% of the diagonal")
       ->check(lengthValue());
+  cmd->add_option(
+         "--viewpoint", o.viewpoint,
+         "Where the scan was taken from, x,y,z: a cylinder's side facing away from it (a cup's inside) "
+         "is not its surface; auto: a PCD's VIEWPOINT, or the origin of an organized cloud; none")
+      ->capture_default_str();
   cmd->add_option("--columns", o.columns, "Text fields of x,y,z: names or 0-based indices");
   return cmd;
 }
@@ -177,11 +195,14 @@ void runFitCylinder(FitCylinderOptions& o) {
   finishCylinderOptions(o.cylinder);
   parsePlanes(o);
   if (o.write != "json" && o.output.empty()) throw ConfigError("--write " + o.write + ": needs -o FILE");
-  const fitting::CylinderFitConfig& config = o.cylinder.config;
   if (!o.output.empty()) io::checkOutputPath(o.output, {o.input});
+  if (o.viewpoint != "auto" && o.viewpoint != "none")
+    parseVector(o.viewpoint, "--viewpoint");  // before reading
   io::ReadOptions read_options;
   if (!o.columns.empty()) read_options.columns = splitCommas(o.columns);
   const io::PointSet input = io::readPoints(o.input, read_options);
+  fitting::CylinderFitConfig& config = o.cylinder.config;
+  config.viewpoint = viewpointOf(o.viewpoint, input);
 
   o.planes.seed = config.seed;
   o.planes.num_threads = config.num_threads;

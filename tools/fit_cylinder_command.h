@@ -22,6 +22,7 @@ struct FitCylinderOptions {
   std::size_t max_cylinders = 0;  ///< > 0: up to this many cylinders (implies all)
   CylinderOptions cylinder;
   std::string remove_planes = "auto";  ///< "auto" or a count 0-10
+  std::string viewpoint = "auto";      ///< "auto", "none" or x,y,z: CylinderFitConfig::viewpoint
   fitting::PlaneRemovalConfig planes{0};
 };
 

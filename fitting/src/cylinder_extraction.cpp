@@ -158,6 +158,34 @@ void takeRemnants(const OrientedSample& s, const Extracted& e, double epsilon, s
   }
 }
 
+// Where `e`'s patch lies along `axis`: the smallest and largest axial position of its members.
+std::pair<double, double> axialExtent(const OrientedSample& s, const Extracted& e, const Axis& axis) {
+  const Eigen::Vector3d d = axis.direction.normalized();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const std::size_t i : e.patch.members) {
+    const double h = (s.points[i] - axis.point).dot(d);
+    lo = std::min(lo, h);
+    hi = std::max(hi, h);
+  }
+  return {lo, hi};
+}
+
+// A cylinder already extracted that `e` repeats: one within sameCylinder's tolerances whose radius is within
+// the larger inlier threshold of `e`'s or whose patch shares at least a quarter of the shorter one's length
+// along the axis. Coaxial cylinders whose radii differ by more than the noise, stacked one on the other (a
+// pot standing on a tin), are two; two stretches of one can (a band of its label lost) are one.
+bool repeats(const OrientedSample& s, const Extracted& e, const std::vector<Extracted>& out) {
+  return std::any_of(out.begin(), out.end(), [&](const Extracted& o) {
+    if (!sameCylinder(o.cylinder, e.cylinder)) return false;
+    if (std::abs(o.cylinder.radius - e.cylinder.radius) <= std::max(o.patch.threshold, e.patch.threshold))
+      return true;
+    const auto [lo_o, hi_o] = axialExtent(s, o, o.cylinder.axis);
+    const auto [lo_e, hi_e] = axialExtent(s, e, o.cylinder.axis);
+    const double shared = std::min(hi_o, hi_e) - std::max(lo_o, lo_e);
+    return shared >= 0.25 * std::min(hi_o - lo_o, hi_e - lo_e);
+  });
+}
+
 }  // namespace
 
 bool sameCylinder(const Cylinder& a, const Cylinder& b) {
@@ -209,9 +237,7 @@ std::vector<Extracted> extractCylinders(const OrientedSample& s, const Extractio
       if (limits.axis_prior &&
           std::abs(c.axis.direction.normalized().dot(*limits.axis_prior)) < limits.prior_min_cos)
         continue;
-      if (std::any_of(out.begin(), out.end(),
-                      [&](const Extracted& o) { return sameCylinder(o.cylinder, c); }))
-        continue;
+      if (repeats(s, e, out)) continue;
       if (best == nullptr || e.patch.credit > best->patch.credit) best = &e;
     }
     if (best == nullptr) {

@@ -399,8 +399,9 @@ std::vector<CylinderFitResult> fitAll(const Points3& points, const Points3* norm
   if (setup.use_normals) {
     const detail::OrientedSample sample = orientedSample(points, normals, config);
     if (!sample.points.empty()) {
-      auto found = detail::fitScan(points, sample, extractionLimits(setup, config, sample.points.size()),
-                                   config, max_cylinders);
+      auto found =
+          detail::fitScan(points, normals, sample, extractionLimits(setup, config, sample.points.size()),
+                          config, max_cylinders);
       if (found.empty())
         throw NoModelError(
             "no cylinder found: no candidate's patch is cylinder-like (connected, covering " +
@@ -505,6 +506,7 @@ void CylinderFitConfig::validate() const {
   if (!(max_normal_angle_deg > 0.0 && max_normal_angle_deg <= 90.0))
     throw ConfigError("max_normal_angle_deg", "must be in (0, 90] degrees");
   if (!choice.point.allFinite()) throw ConfigError("choice.point", "must be finite");
+  if (viewpoint && !viewpoint->allFinite()) throw ConfigError("viewpoint", "must be finite");
 }
 
 namespace {
@@ -570,6 +572,9 @@ CylinderFitResult fitCylinder(const Points3& points, const Points3* normals,
   CylinderFitConfig c = config;
   for (double* length : {&c.distance_threshold, &c.radius_min, &c.radius_max})
     *length = std::ldexp(*length, -n->exponent);
+  // Points, not lengths: moved with the points.
+  c.choice.point = (c.choice.point - n->centre) * std::ldexp(1.0, -n->exponent);
+  if (c.viewpoint) c.viewpoint = (*c.viewpoint - n->centre) * std::ldexp(1.0, -n->exponent);
   CylinderFitResult result;
   try {
     result = fitCylinderAsGiven(scaled, normals, c);

@@ -1,6 +1,6 @@
 #pragma once
 // The dense (oriented) path of fitCylinders: cylinders extracted from the working sample, each then settled
-// on the full-resolution points of its own region (the patch's axial range and angular sectors).
+// on the full-resolution side points of its own region (the patch's axial range; see SideTest).
 
 #include <cstddef>
 #include <vector>
@@ -16,10 +16,11 @@ Eigen::Vector3d canonicalDirection(Eigen::Vector3d d);
 /// The model of `c` with its inliers (axis point nearest their centroid, rms, threshold).
 CylinderModel modelOf(const Points3& points, const Cylinder& c, const InlierSet& inliers, double threshold);
 
-/// Every cylinder of `sample` (at most `max_cylinders`), best first, settled on `points`; a point is an
-/// inlier of the first cylinder that claims it only.
-std::vector<CylinderFitResult> fitScan(const Points3& points, const OrientedSample& sample,
-                                       const ExtractionLimits& limits, const CylinderFitConfig& config,
-                                       std::size_t max_cylinders);
+/// Every cylinder of `sample` (at most `max_cylinders`), best first, settled on the side points of `points`
+/// (`normals`: given, one per point, or null); a point is an inlier of the first cylinder that claims it
+/// only.
+std::vector<CylinderFitResult> fitScan(const Points3& points, const Points3* normals,
+                                       const OrientedSample& sample, const ExtractionLimits& limits,
+                                       const CylinderFitConfig& config, std::size_t max_cylinders);
 
 }  // namespace spacecurve::fitting::detail

@@ -361,6 +361,9 @@ std::optional<PointSet> readPcdFast(const std::string& path) {
   PointSet set;
   set.source = path;
   set.viewpoint = viewpoint;
+  std::uint64_t height = 1;
+  if (keys->count("HEIGHT") > 0 && !count((*keys)["HEIGHT"][0], height)) return std::nullopt;
+  set.organized = height > 1;
   set.single_precision = row->axes[0].is_float && row->axes[1].is_float && row->axes[2].is_float;
   set.nan_dropped = non_finite;
   set.points = std::move(raw);  // one group: PointSet::group stays empty

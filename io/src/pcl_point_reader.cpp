@@ -166,6 +166,7 @@ PointSet readWithPcl(const std::string& path, const ReadOptions& options) {
                      is_ply ? "not a readable PLY file; expected a PLY with x,y,z vertices"
                             : "not a readable PCD file; expected a PCD with x,y,z fields");
   PointSet set = fromBlob(blob, path, options);
+  set.organized = blob.height > 1;
   if (origin.head<3>().squaredNorm() > 0) set.viewpoint = origin.head<3>().cast<double>();
   return set;
 }

@@ -51,7 +51,7 @@ TEST(MugScene, FindsTheMugUprightOnTheTable) {
   SPACECURVE_SKIP_IF_ABSENT(path);
   const Eigen::Vector3d table_normal = tableNormal(path);
 
-  // spacecurve, as the README's fit-cylinder example: two planes off, radius at most 0.1 m.
+  // spacecurve as the library's default (no viewpoint): two planes off, radius at most 0.1 m.
   const io::PointSet set = io::readPoints(path);
   PlaneRemovalConfig planes;
   planes.max_planes = 2;
@@ -66,6 +66,17 @@ TEST(MugScene, FindsTheMugUprightOnTheTable) {
   const double angle =
       std::acos(std::min(1.0, std::abs(mug.model.axis.direction.dot(table_normal)))) * 180 / M_PI;
   EXPECT_LE(angle, 1.0);
+
+  // Seen from the camera (the organized scan's origin, as `fit-cylinder` takes it by default): the outer
+  // wall alone. Its camera-facing points lie 41-42 mm from the axis, the inside seen through the opening
+  // 35-36 mm (docs/cli.md); the fit above, of both, lies between them.
+  config.viewpoint = Eigen::Vector3d::Zero();
+  const CylinderFitResult outer = fitCylinder(rest, nullptr, config);
+  EXPECT_GE(outer.model.radius, 0.0405);
+  EXPECT_LE(outer.model.radius, 0.0420);
+  EXPECT_GT(outer.model.radius, mug.model.radius + 0.001);
+  EXPECT_LE(std::acos(std::min(1.0, std::abs(outer.model.axis.direction.dot(table_normal)))) * 180 / M_PI,
+            1.0);
 }
 
 // The same scan as a PCL user has it (colour, NaN holes, organized) through the PCL class and PCL's own

@@ -4,10 +4,8 @@
 // 5 degrees of that object's own least-squares cylinder). As `spacecurve fit-cylinder --radius-max 0.1
 // [--all]` runs: plane removal "auto", then the fit. In every scene, with the table and with its labelled
 // points removed, the top cylinder is a hit (seeds 1 and 2 here; the 10-seed sweep is scripts/osd_score.sh).
-// With --all (seed 1) the issue asks for 90 % recall and 95 % precision; measured 57/66 and 57/63 (the
-// misses: open mugs, whose outer wall and inside differ by 6-7 mm in radius, so a fit of either misses the
-// object's own fit of both by more than 5 mm). This test holds that measured level as a regression floor
-// (85 % and 88 %), NOT the issue's goal, which is not met yet. Skipped where ../shared/data/osd is absent.
+// With --all (seed 1) every cylinder found is scored too: the issue asks for 90 % recall and 95 % precision,
+// asserted here. Skipped where ../shared/data/osd is absent.
 #include <filesystem>
 #include <set>
 
@@ -18,7 +16,7 @@
 namespace spacecurve::bench {
 namespace {
 
-TEST(OsdScenes, TopCylinderIsRealAndAllStaysAtTheMeasuredFloor) {
+TEST(OsdScenes, TopCylinderIsRealAndAllFindsNineInTen) {
 #ifdef SPACECURVE_SANITIZED_BUILD
   GTEST_SKIP() << "72 fits of 300,000-point scans: minutes under the sanitizers; the Release suite runs it";
 #endif
@@ -58,8 +56,8 @@ TEST(OsdScenes, TopCylinderIsRealAndAllStaysAtTheMeasuredFloor) {
       found += hit.size();
     }
   }
-  EXPECT_GE(100 * found, 85 * cylinders) << found << " of " << cylinders << " cylindrical objects found";
-  EXPECT_GE(100 * real, 88 * reported) << real << " of " << reported << " reported cylinders real";
+  EXPECT_GE(100 * found, 90 * cylinders) << found << " of " << cylinders << " cylindrical objects found";
+  EXPECT_GE(100 * real, 95 * reported) << real << " of " << reported << " reported cylinders real";
 }
 
 }  // namespace

@@ -81,6 +81,23 @@ TEST_F(PcdFastReader, AgreesWithPclOnAsciiAndBinaryWithOtherFieldsHolesAndAViewp
   }
 }
 
+// Whether the file is organized (HEIGHT above 1: a range image from its sensor origin, which
+// `fit-cylinder --viewpoint auto` takes as the viewpoint), on both readers.
+TEST_F(PcdFastReader, SaysWhetherTheCloudIsOrganized) {
+  pcl::PointCloud<pcl::PointXYZ> image(4, 3);  // WIDTH 4, HEIGHT 3
+  for (std::size_t i = 0; i < image.size(); ++i) image[i] = pcl::PointXYZ(static_cast<float>(i), 1.f, 2.f);
+  pcl::PointCloud<pcl::PointXYZ> flat = image;
+  flat.width = 12;
+  flat.height = 1;
+  pcl::io::savePCDFileBinary(path("image.pcd"), image);
+  pcl::io::savePCDFileASCII(path("flat.pcd"), flat);
+  pcl::io::savePCDFileBinaryCompressed(path("image_c.pcd"), image);  // PCL's reader
+  EXPECT_TRUE(detail::readPcdFast(path("image.pcd"))->organized);
+  EXPECT_FALSE(detail::readPcdFast(path("flat.pcd"))->organized);
+  EXPECT_TRUE(readPoints(path("image_c.pcd")).organized);
+  EXPECT_EQ(readPoints(path("image_c.pcd")).points.size(), 12u);
+}
+
 TEST_F(PcdFastReader, ManyBlocksWithHolesAgreeWithPclOnOneAndTwoThreads) {
   // 600,000 rows: past the one-thread limit (2^19), ten blocks of 65,536 rows; NaN holes at the first and
   // last row of a block and at the very end, closed up in order. Reference: PCL's reader.

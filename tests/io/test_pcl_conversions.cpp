@@ -72,6 +72,8 @@ TEST(PclConversions, PointSetAttributesBothWays) {
   EXPECT_EQ(flat.nan_dropped, 1u);
   EXPECT_TRUE(flat.normals.empty());
   EXPECT_FALSE(flat.viewpoint.has_value());
+  EXPECT_TRUE(flat.organized);
+  EXPECT_FALSE(back.organized);
   EXPECT_TRUE(toPointSet(organized, "x", false).intensity.empty());
 }
 

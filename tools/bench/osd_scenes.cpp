@@ -131,11 +131,28 @@ double mad(std::vector<double> e) {
   return e[e.size() / 2];
 }
 
+// The outer side surface of `f`: points whose normal (turned towards the camera at the origin, as PCL's
+// NormalEstimation turns it) is within 60 degrees of perpendicular to the axis and points away from it. A
+// cup's inside seen through its opening faces the camera too, so its normals point towards the axis: on the
+// upright mugs of learn33, 39 and 44 the inside arc is at r 33.3 mm and the outside at 41.6 mm (an 8 mm
+// wall), and one fit of both settles at 36 mm, between them; the same mugs upside down (learn38) read 41-42
+// mm.
+Points3 outerSide(const Points3& p, const Points3& n, const Fit& f) {
+  Points3 side;
+  const Eigen::Vector3d d = f.axis.direction.normalized();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (std::abs(n[i].dot(d)) >= 0.5) continue;
+    const Eigen::Vector3d v = p[i] - f.axis.point;
+    if (n[i].dot(v - v.dot(d) * d) <= 0.0) continue;
+    side.push_back(p[i]);
+  }
+  return side;
+}
+
 // The object's own cylinder. Candidate axes: the table normal and 36 directions in the table's plane; for
 // each, the side points (normal within 30 degrees of perpendicular to it) and their algebraic circle; the
-// axis whose circle holds most side points within 3 mm is refined by least squares on the side points,
-// trimmed to 2.5 robust sigmas (at least 1 mm) five times, on the side points of the refined axis (a cup's
-// inside seen through its opening included: it is the same cylinder within the wall's thickness).
+// axis whose circle holds most side points within 3 mm is refined by least squares on the outer side
+// points (outerSide) of the current fit, trimmed to 2.5 robust sigmas (at least 1 mm), five times.
 ObjectTruth fitObject(const Points3& p, const Points3& n, const Eigen::Vector3d& table_normal) {
   std::vector<Eigen::Vector3d> axes = {table_normal};
   const Eigen::Vector3d t1 = table_normal.unitOrthogonal(), t2 = table_normal.cross(t1);
@@ -160,25 +177,16 @@ ObjectTruth fitObject(const Points3& p, const Points3& n, const Eigen::Vector3d&
   ObjectTruth t;
   t.points = p.size();
   if (best_count == 0) return t;
-  Points3 kept;
-  for (int pass = 0; pass < 1; ++pass) {
-    Points3 side;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (std::abs(n[i].dot(best.axis.direction)) >= 0.5) continue;
-      side.push_back(p[i]);
-    }
-    if (side.size() < 20) break;
-    kept = side;
-    for (int round = 0; round < 5; ++round) {
-      best = leastSquares(kept, best);
-      std::vector<double> e;
-      for (const auto& x : side) e.push_back(residual(best, x));
-      const double cut = std::max(0.001, 2.5 * 1.4826 * mad(e));
-      kept.clear();
-      for (const auto& x : side)
-        if (std::abs(residual(best, x)) <= cut) kept.push_back(x);
-      if (kept.size() < 20) break;
-    }
+  Points3 kept = outerSide(p, n, best);
+  for (int round = 0; round < 5 && kept.size() >= 20; ++round) {
+    best = leastSquares(kept, best);
+    const Points3 side = outerSide(p, n, best);
+    std::vector<double> e;
+    for (const auto& x : side) e.push_back(residual(best, x));
+    const double cut = std::max(0.001, 2.5 * 1.4826 * mad(e));
+    kept.clear();
+    for (const auto& x : side)
+      if (std::abs(residual(best, x)) <= cut) kept.push_back(x);
   }
   double sse = 0;
   for (const auto& x : kept) sse += residual(best, x) * residual(best, x);

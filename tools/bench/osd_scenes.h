@@ -1,7 +1,9 @@
 #pragma once
 // The mOSD learn scenes (learn33..learn44: cans, cups, tins, pots and bowls on a table, Kinect, metres) with
-// their per-point object labels, each labelled object's own least-squares cylinder (fitted here, side surface
-// only, independently of the fitting module), the objects declared cylinders by hand, and the scoring of
+// their per-point object labels, each labelled object's own least-squares cylinder (fitted here, outer side
+// surface only, independently of the fitting module: osd_scenes.cpp, outerSide, says why; before 2026-12-25
+// it fitted every side point, a cup's inside seen through its opening included), the objects declared
+// cylinders by hand, and the scoring of
 // issue 19: a reported cylinder is a hit when at least 60 % of its inliers lie on one labelled cylindrical
 // object and its radius is within 5 mm and its axis within 5 degrees of that object's own fit.
 // Shared by tools/bench/bench_osd.cpp and tests/fitting/test_osd_scenes.cpp.

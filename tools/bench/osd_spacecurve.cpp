@@ -24,6 +24,7 @@ ToolRun runSpacecurve(const Points3& points, std::uint64_t seed, bool all, int t
   config.radius_max = kRadiusMax;
   config.seed = seed;
   config.num_threads = threads;
+  config.viewpoint = Eigen::Vector3d::Zero();  // as the CLI's --viewpoint auto: the scans are organized
   std::vector<fitting::CylinderFitResult> fits;
   try {
     if (all) {
@@ -63,6 +64,7 @@ ToolRun runSpacecurveGivenNormals(const Points3& points, const Points3& normals,
   seg.setInputCloud(cloud);
   seg.setRadiusLimits(0.0, kRadiusMax);
   seg.setNumberOfThreads(threads);
+  seg.setViewPoint(0.0f, 0.0f, 0.0f);
   try {
     const fitting::CylinderFitResult fit = seg.segment();
     Reported r;

@@ -80,6 +80,10 @@ struct CylinderFitConfig {
   double max_normal_deviation_deg = 15.0;
   /// With normals: each cylinder's patch holds at least this fraction of the working sample.
   double min_cylinder_fraction = 0.02;
+  /// With normals: where the scan was taken from (its sensor origin). A cylinder the viewpoint is outside of
+  /// is seen from outside: points of its side that face away from the viewpoint (a cup's inside seen through
+  /// its opening, millimetres within the outer wall) are not its inliers. Unset: every side point counts.
+  std::optional<Eigen::Vector3d> viewpoint;
   CylinderChoice choice;  ///< which cylinder fitCylinder returns of several
   int num_threads = 0;    ///< OpenMP threads; 0: all
 
@@ -106,7 +110,9 @@ struct CylinderFitResult {
 /// threshold widened by how far the grid direction may be off); the best directions are refined. With
 /// normals (one per point, any sign), 2-point hypotheses: the axis is `n1 x n2`. Refinement is
 /// Levenberg-Marquardt on `|distance to axis| - radius` over the inliers, 5 parameters (two for the
-/// direction, two for the axis point, the radius), analytic Jacobian, OpenMP over points.
+/// direction, two for the axis point, the radius), analytic Jacobian, OpenMP over points. A scan's inliers
+/// are its side points (normal more than 60 degrees from the axis; seen from `viewpoint`, facing it) and its
+/// final least squares is trimmed to 2.5 robust sigmas.
 /// \throws DataError for fewer than 6 points; DegenerateError for collinear points or points on one
 /// plane that lie on no circle; NoModelError when no hypothesis within the limits explains enough points.
 /// \code

@@ -28,11 +28,11 @@ struct CylinderSegment {
 /// \details Unlike `pcl::SACSegmentationFromNormals` with `SACMODEL_CYLINDER`, it needs no normals: sparse
 /// target points on one curve (the paper's Table 1) are enough. Normals, where given (setInputNormals, or a
 /// point type with normals such as `pcl::PointNormal`), are used for 2-point hypotheses; dense clouds without
-/// them get normals estimated on the scoring subsample. The refinement is geometric least squares on all
-/// inliers. Non-finite points are skipped. The defaults are those of `spacecurve plan` (CylinderFitConfig).
-/// As PCL's classes, a failure gives an empty result (no inliers, no coefficients) and getLastFailure() says
-/// why; nothing is thrown.
-/// \code
+/// them get normals estimated on the scoring subsample. The refinement is geometric least squares on the
+/// inliers (a scan's: its side points, trimmed; seen from setViewPoint, the side facing it). Non-finite
+/// points are skipped. The defaults are those of `spacecurve plan` (CylinderFitConfig). As PCL's classes, a
+/// failure gives an empty result (no inliers, no coefficients) and getLastFailure() says why; nothing is
+/// thrown. \code
 ///   spacecurve::fitting::CylinderSegmentation<pcl::PointXYZ> seg;
 ///   seg.setInputCloud(cloud);
 ///   seg.setRadiusLimits(0.02, 0.1);
@@ -68,6 +68,9 @@ class CylinderSegmentation : public pcl::PCLBase<PointT>, public LastFailure {
   int getMaxIterations() const { return config_.max_iterations; }  ///< see setMaxIterations()
   void setSeed(std::uint64_t seed) { config_.seed = seed; }        ///< Random seed: same seed, same result.
   void setNumberOfThreads(int threads) { config_.num_threads = threads; }  ///< OpenMP threads; 0 = all.
+  /// The sensor origin the cloud was taken from (see CylinderFitConfig::viewpoint); as
+  /// pcl::NormalEstimation::setViewPoint. Not set by default.
+  void setViewPoint(float vpx, float vpy, float vpz) { config_.viewpoint = Eigen::Vector3d(vpx, vpy, vpz); }
   /// Every option at once.
   void setConfig(const CylinderFitConfig& config) { config_ = config; }
   const CylinderFitConfig& getConfig() const { return config_; }  ///< The options in force.

@@ -73,6 +73,7 @@ PointSet toPointSet(const pcl::PointCloud<PointT>& cloud, const std::string& sou
   }
   const Eigen::Vector3d origin = cloud.sensor_origin_.template head<3>().template cast<double>();
   if (origin.squaredNorm() > 0.0) set.viewpoint = origin;
+  set.organized = cloud.height > 1;
   return set;
 }
 

@@ -29,6 +29,9 @@ struct PointSet {
   std::size_t nan_dropped = 0;
   /// The sensor origin of a PCD file (its VIEWPOINT), when the file states one other than the origin.
   std::optional<Eigen::Vector3d> viewpoint;
+  /// The file is an organized cloud (PCD/PLY HEIGHT above 1): a range image, taken from its sensor origin
+  /// (`viewpoint`, or the origin of its frame where the file states none).
+  bool organized = false;
   /// The file the points came from, as given.
   std::string source;
   /// Per-point attributes, read only with ReadOptions::attributes (`spacecurve convert`); each is empty or
