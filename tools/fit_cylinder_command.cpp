@@ -136,13 +136,16 @@ void writeText(const std::string& output, const std::string& text) {
   }
 }
 
-// --viewpoint: "auto" (the file's sensor origin: a PCD's VIEWPOINT, or the origin of an organized cloud,
-// PCL's default sensor origin), "none", or x,y,z.
+// --viewpoint: "auto" (the file's sensor origin: a PCD's VIEWPOINT, or the origin of an organized PCD,
+// PCL's default sensor origin; PCL's PLY reader returns no camera, so a PLY gets none), "none", or x,y,z.
 std::optional<Eigen::Vector3d> viewpointOf(const std::string& text, const io::PointSet& input) {
   if (text == "none") return std::nullopt;
   if (text != "auto") return parseVector(text, "--viewpoint");
   if (input.viewpoint) return input.viewpoint;
-  if (input.organized) return Eigen::Vector3d::Zero();
+  const std::string& f = input.source;
+  const bool pcd =
+      f.size() >= 4 && (f.compare(f.size() - 4, 4, ".pcd") == 0 || f.compare(f.size() - 4, 4, ".PCD") == 0);
+  if (input.organized && pcd) return Eigen::Vector3d::Zero();
   return std::nullopt;
 }
 
@@ -185,7 +188,7 @@ CLI::App* addFitCylinderCommand(CLI::App& app, FitCylinderOptions& o) {
   cmd->add_option(
          "--viewpoint", o.viewpoint,
          "Where the scan was taken from, x,y,z: a cylinder's side facing away from it (a cup's inside) "
-         "is not its surface; auto: a PCD's VIEWPOINT, or the origin of an organized cloud; none")
+         "is not its surface; auto: a PCD's VIEWPOINT, or the origin of an organized PCD; none")
       ->capture_default_str();
   cmd->add_option("--columns", o.columns, "Text fields of x,y,z: names or 0-based indices");
   return cmd;

@@ -86,7 +86,11 @@ class SideTest {
     if (sample_.points.empty()) return true;
     if (near_[i] < 0) {
       const auto hit = cells_.empty() ? cells_.end() : cells_.find(key(p));
-      near_[i] = hit != cells_.end() ? hit->second : static_cast<std::int32_t>(tree_.nearestIndex(p));
+      // A hit is a sample point within a cell of `p` (not another cell of the same hash).
+      const bool near =
+          hit != cells_.end() &&
+          (sample_.points[static_cast<std::size_t>(hit->second)] - p).cwiseAbs().maxCoeff() <= cell_;
+      near_[i] = near ? hit->second : static_cast<std::int32_t>(tree_.nearestIndex(p));
     }
     return std::abs(sample_.normals[static_cast<std::size_t>(near_[i])].dot(axis)) < kMaxAxialCos;
   }
@@ -127,9 +131,7 @@ class SideTest {
   mutable std::vector<std::int32_t> near_;
 };
 
-// The points of `subset` (or of all) within `t` of `c`, in `region`, not claimed, on its side.
-// The points of `subset` (or of all) within `t` of `c`, in `region`, not claimed, on its side; those within
-// `core` (> 0) of it also in `core_indices`.
+// The inliers of within(): all of them, and those within its `core` distance of the surface.
 struct SideInliers {
   InlierSet in;
   std::vector<std::size_t> core;
@@ -140,6 +142,8 @@ struct SideInliers {
   }
 };
 
+// The points of `subset` (or of all) within `t` of `c`, in `region`, not claimed, on its side; those within
+// `core` (> 0) of it also in `core`.
 SideInliers within(const Points3& points, const std::vector<std::size_t>* subset, const Cylinder& c, double t,
                    const Region& region, const std::vector<char>& claimed, const SideTest& side,
                    bool facing_only, double core, int threads) {
@@ -163,10 +167,10 @@ SideInliers within(const Points3& points, const std::vector<std::size_t>* subset
   });
 }
 
-// The final least squares is on the inliers within 2.5 robust sigmas (1.4826 MAD, of the subsample's
-// inliers) of the surface: the threshold of five sigmas still takes in the edge of a second surface near the
-// first (a rim, a handle's root), which pulls a fit of all of them (the tutorial mug: 0.0423 m untrimmed,
-// 0.0413 m trimmed, its camera-facing wall 41-42 mm from the axis).
+// The least squares is on the inliers within 2.5 robust sigmas (1.4826 times the median absolute residual of
+// the previous inliers) of the surface: the threshold of five sigmas still takes in the edge of a second
+// surface near the first (a rim, a handle's root), which pulls a fit of all of them (the tutorial mug: about
+// 0.0423 m untrimmed, 0.0414 m trimmed, its camera-facing wall 41-42 mm from the axis).
 constexpr double kTrimSigmas = 2.5;
 
 double trimDistance(const Points3& points, const std::vector<std::size_t>& inliers, const Cylinder& c,
@@ -185,9 +189,11 @@ CylinderFitResult settleOnPoints(const Points3& points, const OrientedSample& s,
   const int threads = config.num_threads;
   const auto subset = sampleIndices(points.size(), config.max_refinement_points, config.seed + 2);
   Cylinder c = e.cylinder;
-  const bool facing = side.facingOnly(
-      c, points,
-      within(points, &subset, c, t, regionOf(s, e, c), claimed, side, false, 0.0, threads).in.indices);
+  const bool facing =
+      config.viewpoint &&
+      side.facingOnly(
+          c, points,
+          within(points, &subset, c, t, regionOf(s, e, c), claimed, side, false, 0.0, threads).in.indices);
   int iterations = e.iterations;
   bool converged = false;
   std::vector<std::size_t> previous;

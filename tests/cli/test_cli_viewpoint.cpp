@@ -50,6 +50,7 @@ TEST_F(Cli, FitCylinderSeesACupFromItsViewpoint) {
   const CliRun image = runCli(dir_, "fit-cylinder image.pcd --radius-max 100 --json");
   ASSERT_EQ(image.exit_code, 0) << image.err;
   EXPECT_NEAR(radius(image), 42.0, 0.5);  // auto: the organized cloud's origin
+  EXPECT_EQ(nlohmann::json::parse(image.out).at("viewpoint"), nlohmann::json::parse("[0.0, 0.0, 0.0]"));
   // Its inliers (points 0-7999 are the outer wall, 8000-12999 the inside): the wall's, none of the inside.
   ASSERT_EQ(runCli(dir_, "fit-cylinder image.pcd --radius-max 100 -o in.csv --write indices").exit_code, 0);
   std::ifstream in(dir_ / "in.csv");
@@ -63,10 +64,11 @@ TEST_F(Cli, FitCylinderSeesACupFromItsViewpoint) {
   }
   EXPECT_GE(wall, 7000u);
   EXPECT_EQ(inside, 0u);
-  // auto on an unorganized cloud whose VIEWPOINT is the default: no viewpoint, as `none`.
   const CliRun blind = runCli(dir_, "fit-cylinder image.pcd --radius-max 100 --viewpoint none --json");
   ASSERT_EQ(blind.exit_code, 0) << blind.err;
+  EXPECT_TRUE(nlohmann::json::parse(blind.out).at("viewpoint").is_null());
   EXPECT_GT(std::abs(radius(blind) - 42.0), 0.5);  // without it: the wall and the inside in one fit
+  // auto on an unorganized cloud whose VIEWPOINT is the default: no viewpoint, as `none`.
   const CliRun flat = runCli(dir_, "fit-cylinder flat.pcd --radius-max 100 --json");
   ASSERT_EQ(flat.exit_code, 0) << flat.err;
   EXPECT_NEAR(radius(flat), radius(blind), 1e-9);
@@ -80,6 +82,10 @@ TEST_F(Cli, FitCylinderSeesACupFromItsViewpoint) {
   EXPECT_EQ(linesBesidesWarnings(bad.err), 1) << bad.err;
   EXPECT_NE(bad.err.find("--viewpoint"), std::string::npos) << bad.err;
   EXPECT_EQ(entries(dir_), before);
+  // Checked before the input is read: a missing input is not what it reports.
+  const CliRun early = runCli(dir_, "fit-cylinder missing.pcd --viewpoint 1,x,2");
+  EXPECT_EQ(early.exit_code, 2) << early.err;
+  EXPECT_NE(early.err.find("--viewpoint"), std::string::npos) << early.err;
 }
 
 }  // namespace

@@ -82,7 +82,9 @@ struct CylinderFitConfig {
   double min_cylinder_fraction = 0.02;
   /// With normals: where the scan was taken from (its sensor origin). A cylinder the viewpoint is outside of
   /// is seen from outside: points of its side that face away from the viewpoint (a cup's inside seen through
-  /// its opening, millimetres within the outer wall) are not its inliers. Unset: every side point counts.
+  /// its opening, millimetres within the outer wall) are not its inliers, unless under 5 % of the points near
+  /// it face the viewpoint (a trough, a pipe seen from inside: the concave side is the surface). Unset: every
+  /// side point counts.
   std::optional<Eigen::Vector3d> viewpoint;
   CylinderChoice choice;  ///< which cylinder fitCylinder returns of several
   int num_threads = 0;    ///< OpenMP threads; 0: all
