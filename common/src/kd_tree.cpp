@@ -63,13 +63,6 @@ std::vector<KdTree3::Neighbour> KdTree3::nearest(const Eigen::Vector3d& query, s
   return out;
 }
 
-std::size_t KdTree3::nearestIndex(const Eigen::Vector3d& query) const {
-  std::size_t index = 0;
-  double squared = 0.0;
-  impl_->tree.knnSearch(query.data(), 1, &index, &squared);
-  return index;
-}
-
 std::vector<KdTree3::Neighbour> KdTree3::within(const Eigen::Vector3d& query, double radius) const {
   std::vector<Neighbour> out;
   if (impl_->adaptor.points->empty()) return out;

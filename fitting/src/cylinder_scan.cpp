@@ -5,12 +5,11 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <unordered_map>
 
 #include <Eigen/Geometry>
 
-#include "spacecurve/common/kd_tree.h"
 #include "spacecurve/common/parallel.h"
+#include "spacecurve/common/point_grid.h"
 #include "spacecurve/common/random.h"
 #include "spacecurve/common/statistics.h"
 
@@ -57,25 +56,18 @@ constexpr double kMaxAxialCos = 0.5;
 // (a trough, a pipe's inside) and that is the surface.
 constexpr double kMinFacingShare = 0.05;
 
-// A full-resolution point takes the normal of a sample point in its grid cell (cells the size of the sample
-// spacing), else of its nearest sample point; looked up once, when the point first comes within a cylinder's
-// threshold (a 10^6-point scan is tested again for every refinement).
+// A full-resolution point takes the normal of its nearest sample point (common/point_grid.h), looked up
+// once, when the point first comes within a cylinder's threshold (a 10^6-point scan is tested again for every
+// refinement).
 class SideTest {
  public:
-  SideTest(const OrientedSample& sample, const Points3* normals, std::size_t points, double cell,
-           std::optional<Eigen::Vector3d> viewpoint)
+  SideTest(const OrientedSample& sample, const Points3* normals, std::size_t points,
+           std::optional<Eigen::Vector3d> viewpoint, int threads)
       : sample_(sample),
-        tree_(sample.points),
         normals_(normals),
         viewpoint_(std::move(viewpoint)),
-        cell_(cell),
         near_(normals ? 0 : points, -1) {
-    double extent = 0.0;
-    for (const auto& q : sample.points) extent = std::max(extent, q.cwiseAbs().maxCoeff());
-    if (!(cell_ > 0.0) || !(extent / cell_ < 1e15)) return;  // no grid: every lookup by the tree
-    cells_.reserve(sample.points.size());
-    for (std::size_t k = 0; k < sample.points.size(); ++k)
-      cells_.emplace(key(sample.points[k]), static_cast<std::int32_t>(k));
+    if (!normals && !sample.points.empty()) grid_.emplace(sample.points, threads);
   }
 
   bool side(std::size_t i, const Eigen::Vector3d& p, const Eigen::Vector3d& axis) const {
@@ -83,14 +75,11 @@ class SideTest {
       const Eigen::Vector3d& n = (*normals_)[i];
       return std::abs(n.dot(axis)) < kMaxAxialCos * n.norm();
     }
-    if (sample_.points.empty()) return true;
+    if (!grid_) return true;
     if (near_[i] < 0) {
-      const auto hit = cells_.empty() ? cells_.end() : cells_.find(key(p));
-      // A hit is a sample point within a cell of `p` (not another cell of the same hash).
-      const bool near =
-          hit != cells_.end() &&
-          (sample_.points[static_cast<std::size_t>(hit->second)] - p).cwiseAbs().maxCoeff() <= cell_;
-      near_[i] = near ? hit->second : static_cast<std::int32_t>(tree_.nearestIndex(p));
+      thread_local std::vector<PointGrid::Hit> hits;
+      grid_->nearestHits(p, 1, hits);
+      near_[i] = static_cast<std::int32_t>(hits.front().index);
     }
     return std::abs(sample_.normals[static_cast<std::size_t>(near_[i])].dot(axis)) < kMaxAxialCos;
   }
@@ -112,20 +101,10 @@ class SideTest {
   }
 
  private:
-  std::uint64_t key(const Eigen::Vector3d& p) const {
-    std::uint64_t k = 0;
-    for (int a = 0; a < 3; ++a)
-      k = k * 0x9E3779B97F4A7C15ull +
-          static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(p[a] / cell_)));
-    return k;
-  }
-
   const OrientedSample& sample_;
-  const KdTree3 tree_;
-  const Points3* normals_;  ///< given, one per input point
+  std::optional<PointGrid> grid_;  ///< of the sample's points, without given normals
+  const Points3* normals_;         ///< given, one per input point
   std::optional<Eigen::Vector3d> viewpoint_;
-  double cell_;
-  std::unordered_map<std::uint64_t, std::int32_t> cells_;
   /// Per input point: the sample point whose normal it takes, or -1 until needed. Threads write disjoint
   /// entries.
   mutable std::vector<std::int32_t> near_;
@@ -261,8 +240,7 @@ std::vector<CylinderFitResult> fitScan(const Points3& points, const Points3* nor
   const std::vector<Extracted> found = extractCylinders(sample, limits, max_cylinders, hypotheses);
   std::vector<char> claimed(points.size(), 0);
   std::vector<CylinderFitResult> out;
-  const SideTest side(sample, normals, points.size(), found.empty() ? 0.0 : found.front().epsilon / 3.0,
-                      config.viewpoint);
+  const SideTest side(sample, normals, points.size(), config.viewpoint, config.num_threads);
   for (const Extracted& e : found) {
     out.push_back(settleOnPoints(points, sample, e, config, side, claimed));
     out.back().hypotheses = hypotheses;

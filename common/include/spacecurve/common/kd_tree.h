@@ -35,8 +35,6 @@ class KdTree3 {
 
   /// The `k` nearest points to `query`, nearest first (fewer if the tree holds fewer).
   std::vector<Neighbour> nearest(const Eigen::Vector3d& query, std::size_t k) const;
-  /// The index of the nearest point to `query`, allocating nothing; the tree must not be empty.
-  std::size_t nearestIndex(const Eigen::Vector3d& query) const;
   /// All points within `radius` of `query` (inclusive), nearest first.
   std::vector<Neighbour> within(const Eigen::Vector3d& query, double radius) const;
   /// The indices of every point within `radius` of `query` (inclusive), in no particular order, into `out`
