@@ -316,6 +316,7 @@ struct PlyElement {
   std::uint64_t count = 0;
   std::uint64_t size = 0;  // bytes per element in binary (lists counted as empty: a lower bound)
   bool has_list = false;
+  std::size_t list_line = 0;  // the line of its first list property
   std::vector<std::string> properties;
 };
 
@@ -336,6 +337,7 @@ void addPlyProperty(std::vector<PlyElement>& elements, const std::vector<std::st
     throw InputError(path, number, 1, "property before any element; expected an element line first");
   PlyElement& e = elements.back();
   if (t.size() >= 2 && t[1] == "list") {
+    if (!e.has_list) e.list_line = number;
     e.has_list = true;
     if (t.size() >= 5) e.properties.push_back(t[4]);
     if (t.size() >= 3 && kSizes.count(t[2]))
@@ -426,6 +428,12 @@ void checkPlyHeader(const std::string& path) {
   if (vertex == h.elements.end() || vertex->count == 0)
     throw InputError(path, 0, 0,
                      "PLY has no vertices (faces only?); expected an 'element vertex N' with N > 0");
+  // PCL 1.13's PLYReader asserts (SIGABRT) on a list property among the vertex's (ply_io.cpp:329,
+  // "Incorrect data index specified"): fuzz_ply_reader, regress_vertex_list_property.
+  if (vertex->has_list)
+    throw InputError(path, vertex->list_line, 1,
+                     "list property in the vertex element; expected scalar vertex properties (lists belong "
+                     "to faces)");
   for (const char* axis : {"x", "y", "z"})
     if (std::find(vertex->properties.begin(), vertex->properties.end(), axis) == vertex->properties.end())
       throw InputError(

@@ -102,6 +102,14 @@ TEST_F(ReaderLimits, AHeaderClaimingBillionsOfPointsAllocatesNothing) {
               "property float z\nend_header\n1 2 3\n");
   EXPECT_NE(ply_ascii.find("truncated PLY: fewer vertex lines than the header says"), std::string::npos)
       << ply_ascii;
+  // A list among the vertex's properties: PCL's PLYReader asserts on it (SIGABRT); refused by line.
+  const std::string vertex_list = errorOf(
+      "v.ply",
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\ncomment element face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+          std::string(12, '\0') + std::string("\x03\0\0\0\0\x01\0\0\0\x02\0\0\0", 13));
+  EXPECT_NE(vertex_list.find("v.ply:8: column 1: list property in the vertex element"), std::string::npos)
+      << vertex_list;
 }
 
 std::string asciiPcd(const std::string& types, const std::string& sizes, const std::string& fourth_row) {
