@@ -316,14 +316,20 @@ struct PlyElement {
   std::uint64_t count = 0;
   std::uint64_t size = 0;  // bytes per element in binary (lists counted as empty: a lower bound)
   bool has_list = false;
-  std::size_t list_line = 0;  // the line of its first list property
   std::vector<std::string> properties;
+  // Each property's bytes in binary: the scalar's, or a list's count and item sizes (0 where unknown).
+  struct Layout {
+    bool list = false;
+    int size = 0, count_size = 0;
+  };
+  std::vector<Layout> layout;
 };
 
 // The format and elements of a PLY header.
 struct PlyHeader {
   std::string format;
   std::vector<PlyElement> elements;
+  std::size_t lines = 0;  // the header's, end_header included
 };
 
 // A property line (its tokens `t`, line `number`) added to the last element.
@@ -337,14 +343,16 @@ void addPlyProperty(std::vector<PlyElement>& elements, const std::vector<std::st
     throw InputError(path, number, 1, "property before any element; expected an element line first");
   PlyElement& e = elements.back();
   if (t.size() >= 2 && t[1] == "list") {
-    if (!e.has_list) e.list_line = number;
     e.has_list = true;
-    if (t.size() >= 5) e.properties.push_back(t[4]);
+    e.properties.push_back(t.size() >= 5 ? t[4] : "?");
     if (t.size() >= 3 && kSizes.count(t[2]))
       e.size += static_cast<std::uint64_t>(kSizes.at(t[2]));  // the item count
+    e.layout.push_back({true, t.size() >= 4 && kSizes.count(t[3]) ? kSizes.at(t[3]) : 0,
+                        t.size() >= 3 && kSizes.count(t[2]) ? kSizes.at(t[2]) : 0});
   } else if (t.size() == 3 && kSizes.count(t[1])) {
     e.size += static_cast<std::uint64_t>(kSizes.at(t[1]));
     e.properties.push_back(t[2]);
+    e.layout.push_back({false, kSizes.at(t[1]), 0});
   } else {
     throw InputError(path, number, 1, "malformed property line; expected 'property TYPE NAME'");
   }
@@ -364,7 +372,10 @@ PlyHeader readPlyHeader(std::ifstream& in, const std::string& path) {
     const auto t = tokens(line);
     if (t.empty() || t[0] == "comment" || t[0] == "obj_info") continue;
     ++header_lines;
-    if (t[0] == "end_header") break;
+    if (t[0] == "end_header") {
+      h.lines = number;
+      break;
+    }
     if (t[0] == "format") {
       if (t.size() < 2 || (t[1] != "ascii" && t[1] != "binary_little_endian" && t[1] != "binary_big_endian"))
         throw InputError(path, number, 1,
@@ -418,6 +429,88 @@ void checkPlyBody(std::ifstream& in, const std::string& path, const PlyHeader& h
                          " bytes, the file is shorter; expected the whole vertex block");
 }
 
+// PCL's PLYReader sizes every point by the first vertex's list counts and asserts (SIGABRT) when a later
+// vertex holds more (ply_io.cpp, "Incorrect data index specified"; fuzz_ply_reader,
+// regress_vertex_list_property). Its own writer stores a field of count 3 so, always 3: only a count that
+// changes is refused. `in` is at the body.
+std::string listChange(const std::string& name, std::uint64_t vertex, std::uint64_t count,
+                       std::uint64_t first) {
+  return "vertex " + std::to_string(vertex) + "'s list property '" + name + "' has " + std::to_string(count) +
+         " items, the first vertex's " + std::to_string(first) +
+         "; expected the same count in every vertex (PCL's reader sizes every point by the first)";
+}
+
+std::uint64_t readCount(std::ifstream& in, int size, bool big_endian) {
+  unsigned char bytes[8] = {};
+  in.read(reinterpret_cast<char*>(bytes), size);
+  std::uint64_t value = 0;
+  for (int b = 0; b < size; ++b)
+    value |= static_cast<std::uint64_t>(bytes[big_endian ? size - 1 - b : b]) << (8 * b);
+  return value;
+}
+
+void checkBinaryVertexLists(std::ifstream& in, const std::string& path, const PlyHeader& h,
+                            std::vector<PlyElement>::const_iterator vertex) {
+  const bool big = h.format == "binary_big_endian";
+  for (auto e = h.elements.begin(); e != h.elements.end(); ++e) {
+    std::vector<std::uint64_t> first;
+    for (std::uint64_t r = 0; r < e->count && in; ++r) {
+      std::size_t list = 0;
+      for (std::size_t q = 0; q < e->layout.size(); ++q) {
+        const PlyElement::Layout& p = e->layout[q];
+        if (!p.list) {
+          in.seekg(p.size, std::ios::cur);
+          continue;
+        }
+        if (p.count_size == 0 || p.size == 0) return;  // unknown types: PCL's parser refuses the header
+        const std::uint64_t count = readCount(in, p.count_size, big);
+        if (e == vertex && r == 0) first.push_back(count);
+        if (e == vertex && r > 0 && count != first[list])
+          throw InputError(path, 0, 0, listChange(e->properties[q], r, count, first[list]));
+        ++list;
+        in.seekg(static_cast<std::streamoff>(count * static_cast<std::uint64_t>(p.size)), std::ios::cur);
+      }
+    }
+    if (e == vertex) return;
+  }
+}
+
+void checkAsciiVertexLists(std::ifstream& in, const std::string& path, const PlyHeader& h,
+                           std::vector<PlyElement>::const_iterator vertex) {
+  std::size_t number = h.lines;
+  std::string line;
+  for (auto e = h.elements.begin(); e != vertex; ++e)  // one line an element, as PCL's parser reads them
+    for (std::uint64_t r = 0; r < e->count; ++r)
+      if (!nextLine(in, line, number)) return;
+  std::vector<std::uint64_t> first;
+  for (std::uint64_t r = 0; r < vertex->count && nextLine(in, line, number); ++r) {
+    const auto t = tokens(line);
+    std::size_t at = 0, list = 0;
+    for (std::size_t q = 0; q < vertex->layout.size() && at < t.size(); ++q) {
+      if (!vertex->layout[q].list) {
+        ++at;
+        continue;
+      }
+      std::uint64_t count = 0;
+      if (!toCount(t[at], count)) return;  // PCL's parser reports it
+      if (r == 0)
+        first.push_back(count);
+      else if (count != first[list])
+        throw InputError(path, number, 0, listChange(vertex->properties[q], r, count, first[list]));
+      ++list;
+      at += 1 + count;
+    }
+  }
+}
+
+void checkVertexLists(std::ifstream& in, const std::string& path, const PlyHeader& h,
+                      std::vector<PlyElement>::const_iterator vertex) {
+  if (h.format == "ascii")
+    checkAsciiVertexLists(in, path, h, vertex);
+  else
+    checkBinaryVertexLists(in, path, h, vertex);
+}
+
 }  // namespace
 
 void checkPlyHeader(const std::string& path) {
@@ -428,18 +521,19 @@ void checkPlyHeader(const std::string& path) {
   if (vertex == h.elements.end() || vertex->count == 0)
     throw InputError(path, 0, 0,
                      "PLY has no vertices (faces only?); expected an 'element vertex N' with N > 0");
-  // PCL 1.13's PLYReader asserts (SIGABRT) on a list property among the vertex's (ply_io.cpp:329,
-  // "Incorrect data index specified"): fuzz_ply_reader, regress_vertex_list_property.
-  if (vertex->has_list)
-    throw InputError(path, vertex->list_line, 1,
-                     "list property in the vertex element; expected scalar vertex properties (lists belong "
-                     "to faces)");
   for (const char* axis : {"x", "y", "z"})
     if (std::find(vertex->properties.begin(), vertex->properties.end(), axis) == vertex->properties.end())
       throw InputError(
           path, 0, 0,
           std::string("PLY vertices have no property '") + axis + "'; expected x, y and z vertex properties");
   checkPlyBody(in, path, h, vertex);
+  if (vertex->has_list) {
+    in.clear();
+    in.seekg(0);
+    std::string line;
+    for (std::size_t q = 0; q < h.lines; ++q) std::getline(in, line);
+    checkVertexLists(in, path, h, vertex);
+  }
 }
 
 }  // namespace spacecurve::io::detail

@@ -102,14 +102,24 @@ TEST_F(ReaderLimits, AHeaderClaimingBillionsOfPointsAllocatesNothing) {
               "property float z\nend_header\n1 2 3\n");
   EXPECT_NE(ply_ascii.find("truncated PLY: fewer vertex lines than the header says"), std::string::npos)
       << ply_ascii;
-  // A list among the vertex's properties: PCL's PLYReader asserts on it (SIGABRT); refused by line.
-  const std::string vertex_list = errorOf(
-      "v.ply",
-      "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-      "property float z\ncomment element face 1\nproperty list uchar int vertex_indices\nend_header\n" +
-          std::string(12, '\0') + std::string("\x03\0\0\0\0\x01\0\0\0\x02\0\0\0", 13));
-  EXPECT_NE(vertex_list.find("v.ply:8: column 1: list property in the vertex element"), std::string::npos)
-      << vertex_list;
+  // A list among the vertex's properties whose count changes from one vertex to the next: PCL's PLYReader
+  // sizes the points by the first and asserts on the second (SIGABRT); refused, binary and ascii.
+  const std::string header =
+      "element vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  const std::string binary_list =
+      errorOf("v.ply", "ply\nformat binary_little_endian 1.0\n" + header + std::string(12, '\0') +
+                           std::string("\x01\x07\0\0\0", 5) + std::string(12, '\0') +
+                           std::string("\x02\x07\0\0\0\x08\0\0\0", 9));
+  EXPECT_NE(
+      binary_list.find("v.ply: vertex 1's list property 'vertex_indices' has 2 items, the first vertex's 1"),
+      std::string::npos)
+      << binary_list;
+  const std::string ascii_list =
+      errorOf("a.ply", "ply\nformat ascii 1.0\n" + header + "0 0 0 1 7\n1 1 1 3 7 8 9\n");
+  EXPECT_NE(ascii_list.find("a.ply:10: vertex 1's list property 'vertex_indices' has 3 items"),
+            std::string::npos)
+      << ascii_list;
 }
 
 std::string asciiPcd(const std::string& types, const std::string& sizes, const std::string& fourth_row) {
