@@ -4,6 +4,23 @@
 #include <cmath>
 
 namespace spacecurve::curves {
+namespace {
+
+// An open curve's end p, with the next two targets q and r: its distance from the line r -> q where the
+// step q -> p leaves that line by over min_end_turn_deg and the distance exceeds both min_height and
+// |q r| (a smooth end stays within about kappa |q p|^2 / 2 of it); else 0.
+double endHeight(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r,
+                 const SpikeConfig& config) {
+  const Eigen::Vector3d line = q - r, step = p - q;
+  const double len = line.norm(), out = step.norm();
+  if (!(len > 0.0) || !(out > 0.0)) return 0.0;
+  const Eigen::Vector3d u = line / len;
+  if (u.dot(step) / out > std::cos(config.min_end_turn_deg * M_PI / 180.0)) return 0.0;
+  const double h = (step - step.dot(u) * u).norm();
+  return h > config.min_height && h > len ? h : 0.0;
+}
+
+}  // namespace
 
 std::vector<std::size_t> findSpikes(const Points3& ordered, bool closed, const SpikeConfig& config) {
   const std::size_t n = ordered.size();
@@ -24,6 +41,10 @@ std::vector<std::size_t> findSpikes(const Points3& ordered, bool closed, const S
     const double t = len > 0.0 ? std::clamp((p - a).dot(chord) / (len * len), 0.0, 1.0) : 0.0;
     const double h = (p - (a + t * chord)).norm();
     if (h > config.min_height && h > len) height[i] = h;
+  }
+  if (!closed && n >= 4 && config.min_end_turn_deg < 180.0) {
+    height[0] = endHeight(ordered[0], ordered[1], ordered[2], config);
+    height[n - 1] = endHeight(ordered[n - 1], ordered[n - 2], ordered[n - 3], config);
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!(height[i] > 0.0)) continue;

@@ -117,6 +117,7 @@ struct Contender {
   double score = 0.0;
   std::size_t inliers = 0;
   double coverage_deg = 0.0;
+  bool planar = false;  // the arc's own cylinder (planarArc)
 };
 
 Contender contender(const Points3& points, const std::vector<std::size_t>& subset, const Settled& s,
@@ -149,9 +150,27 @@ Contender contender(const Points3& points, const std::vector<std::size_t>& subse
 constexpr double kRoundCoverageDeg = 300.0;
 constexpr double kRoundInlierShare = 0.9;
 
-const Contender& chooseContender(const std::vector<Contender>& contenders) {
+// Points on one plane up to their noise lie on many cylinders: every one whose section with the plane is
+// close to their arc. All of them keep the points within the threshold; those with the axis off the plane's
+// normal (two more free parameters) fit the noise a little better, by a margin that changes with rounding
+// (28 % on one arc under clang, 5 % under gcc). The arc's own cylinder (planarArc), the one model that
+// needs no more than the arc, is taken whenever it keeps kPlanarInlierShare of the best one's inliers.
+constexpr double kPlanarInlierShare = 0.95;
+
+const Contender& bestScored(const std::vector<Contender>& contenders) {
   const auto by_score = [](const Contender& a, const Contender& b) { return a.score < b.score; };
   const Contender& best = *std::min_element(contenders.begin(), contenders.end(), by_score);
+  const Contender* planar = nullptr;
+  for (const Contender& c : contenders)
+    if (c.planar &&
+        static_cast<double>(c.inliers) >= kPlanarInlierShare * static_cast<double>(best.inliers) &&
+        (planar == nullptr || c.score < planar->score))
+      planar = &c;
+  return planar != nullptr ? *planar : best;
+}
+
+const Contender& chooseContender(const std::vector<Contender>& contenders) {
+  const Contender& best = bestScored(contenders);
   if (best.coverage_deg >= 180.0) return best;
   const Contender* round = nullptr;
   for (const Contender& c : contenders)
@@ -302,6 +321,99 @@ NoModelError noRadius(const detail::HypothesisLimits& limits, std::size_t inlier
                       inliers);
 }
 
+// The circle of `c` refined in the plane through `centre` across `normal` (the axis kept along the normal):
+// Gauss-Newton on the in-plane distances |q - m| - r of the points within `threshold`, a few rounds.
+detail::Cylinder circleInPlane(const Points3& points, const std::vector<std::size_t>& subset,
+                               const detail::Cylinder& c, const Eigen::Vector3d& centre,
+                               const Eigen::Vector3d& normal, double threshold) {
+  const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
+  const auto inPlane = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector2d((p - centre).dot(u), (p - centre).dot(v));
+  };
+  Eigen::Vector2d m = inPlane(c.axis.point);
+  double r = c.radius;
+  for (int round = 0; round < 20; ++round) {
+    Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d jte = Eigen::Vector3d::Zero();
+    for (const std::size_t i : subset) {
+      const Eigen::Vector2d d = inPlane(points[i]) - m;
+      const double len = d.norm(), e = len - r;
+      if (!(len > 0.0) || std::abs(e) > threshold) continue;
+      const Eigen::Vector3d j(-d.x() / len, -d.y() / len, -1.0);
+      jtj += j * j.transpose();
+      jte += j * e;
+    }
+    const Eigen::Vector3d step = jtj.ldlt().solve(-jte);
+    if (!step.allFinite()) break;
+    m += step.head<2>();
+    r += step.z();
+    if (step.norm() < 1e-12 * std::max(1.0, r)) break;
+  }
+  detail::Cylinder out;
+  out.axis.direction = normal;
+  out.axis.point = centre + m.x() * u + m.y() * v;
+  out.radius = r;
+  return out;
+}
+
+// The arc's own cylinder: the axis along the normal of the points' best plane, through the centre of the
+// circle they make in it. A seam without axial wave is a circular arc on one plane up to its noise, and every
+// cylinder it lies on crosses the plane in an ellipse close to the arc: the direction search and a free
+// refinement land on any of them (or drift to a radius past the limits). Only for points on one plane up to
+// their noise (kArcPlaneSigmas).
+// An arc of under 60 degrees is shorter than its radius: where no radius_max is given, the arc's own
+// circle may have up to kArcRadiusOfDiagonal times the points' extent (arcs down to about 12 degrees).
+constexpr double kArcRadiusOfDiagonal = 5.0;
+
+// The points are on one plane when their spread across it is within this many noise sigmas.
+constexpr double kArcPlaneSigmas = 3.0;
+
+double arcRadiusMax(const Setup& setup, const CylinderFitConfig& config) {
+  return config.radius_max > 0.0 ? config.radius_max : kArcRadiusOfDiagonal * setup.shape.diagonal;
+}
+
+std::vector<Contender> planarArc(const Points3& points, const std::vector<std::size_t>& scoring,
+                                 const std::vector<std::size_t>& small, const Setup& setup,
+                                 const CylinderFitConfig& config, std::size_t& hypotheses) {
+  const Eigen::Vector3d normal = setup.shape.axes.col(2);
+  detail::HypothesisLimits limits = setup.limits;
+  limits.radius_max = arcRadiusMax(setup, config);
+  const std::vector<Candidate> circles =
+      detail::searchDirections(points, scoring, {normal}, 0.0, limits, 1, hypotheses);
+  std::vector<Contender> out;
+  for (const Candidate& c : circles) {
+    Settled s;
+    s.cylinder = c.cylinder;
+    s.threshold = c.threshold;
+    for (int round = 0; round < 3; ++round) {
+      s.cylinder = circleInPlane(points, small, s.cylinder, setup.shape.centroid, normal, s.threshold);
+      std::vector<double> e = detail::residuals(points, &small, s.cylinder, config.num_threads);
+      std::vector<double> near;
+      for (const double x : e)
+        if (std::abs(x) <= s.threshold) near.push_back(std::abs(x));
+      if (near.size() < kMinPoints) break;
+      if (config.distance_threshold <= 0.0)
+        s.threshold = std::clamp(kThresholdSigmas * 1.4826 * median(near), setup.floor, setup.coarse);
+    }
+    if (s.cylinder.radius < limits.radius_min || s.cylinder.radius > limits.radius_max) continue;
+    // On its plane up to the noise (the circle's own robust sigma), or the curve leaves it (a closed wave,
+    // an axial wave) and the free refinement fits it better.
+    if (setup.shape.spread[2] > kArcPlaneSigmas * s.threshold / kThresholdSigmas) continue;
+    Contender arc = contender(points, small, s, setup.coarse, config.num_threads);
+    arc.planar = true;
+    out.push_back(arc);
+  }
+  return out;
+}
+
+// Whether the points may lie on one plane up to their noise, as the best-fitting contender sees the noise
+// (none within the limits: they may): only then is the arc's own cylinder searched.
+bool mayBeOnOnePlane(const Setup& setup, const std::vector<Contender>& contenders) {
+  double threshold = std::numeric_limits<double>::infinity();
+  for (const Contender& c : contenders) threshold = std::min(threshold, c.settled.threshold);
+  return setup.shape.spread[2] <= kArcPlaneSigmas * threshold / kThresholdSigmas;
+}
+
 // Without normals (sparse targets, a seam, points on one plane): a search over axis directions.
 CylinderFitResult fitUnoriented(const Points3& points, const Setup& setup, const CylinderFitConfig& config) {
   const std::size_t n = points.size();
@@ -325,9 +437,14 @@ CylinderFitResult fitUnoriented(const Points3& points, const Setup& setup, const
     if (s.cylinder.radius < setup.limits.radius_min || s.cylinder.radius > setup.limits.radius_max) continue;
     contenders.push_back(contender(points, small, s, setup.coarse, config.num_threads));
   }
+  if (mayBeOnOnePlane(setup, contenders))
+    for (Contender& arc : planarArc(points, scoring, small, setup, config, result.hypotheses))
+      contenders.push_back(std::move(arc));
   if (contenders.empty()) throw noRadius(setup.limits, candidates.front().inliers, scoring.size());
-  Settled best = chooseContender(contenders).settled;
-  if (subset.size() > small.size()) {
+  const Contender& chosen = chooseContender(contenders);
+  Settled best = chosen.settled;
+  result.planar_arc = chosen.planar;
+  if (subset.size() > small.size() && !result.planar_arc) {  // the arc's own circle stays in its plane
     Candidate winner;
     winner.cylinder = best.cylinder;
     winner.threshold = best.threshold;
@@ -342,7 +459,7 @@ CylinderFitResult fitUnoriented(const Points3& points, const Setup& setup, const
   // step within a relative 1e-12 of the current sum is taken for rounding, the minimum reached).
   detail::InlierSet inliers =
       detail::inliersWithin(points, best.cylinder, best.threshold, config.num_threads);
-  if (inliers.indices.size() >= kMinPoints && n > subset.size()) {
+  if (inliers.indices.size() >= kMinPoints && n > subset.size() && !result.planar_arc) {
     const detail::Refined r =
         detail::refineCylinder(points, inliers.indices, best.cylinder, 10, config.num_threads, 1e-12);
     best.cylinder = r.cylinder;
@@ -433,7 +550,8 @@ void check(const CylinderFitResult& result, std::size_t n, const Setup& setup,
                            "); expected at least " + count(needed) + " on one cylinder",
                        model.inliers);
   }
-  const auto& limits = setup.limits;
+  detail::HypothesisLimits limits = setup.limits;
+  if (result.planar_arc) limits.radius_max = arcRadiusMax(setup, config);
   if (model.radius < limits.radius_min || model.radius > limits.radius_max)
     throw NoModelError("no cylinder found: the best fit has radius " + std::to_string(model.radius) +
                            ", outside [" + std::to_string(limits.radius_min) + ", " +

@@ -6,6 +6,7 @@
 
 #include "pick.h"
 #include "spacecurve/common/error.h"
+#include "spacecurve/curves/helix_ordering.h"
 #include "spacecurve/curves/spike_filter.h"
 #include "spacecurve/fitting/noise_estimate.h"
 #include "spacecurve/planner/plan_stages.h"
@@ -40,6 +41,22 @@ OrderStageResult byAngle(const Points3& candidates, const OrderStageConfig& conf
   return {pick(candidates, order.order), {}, order.closed};
 }
 
+// Targets on a helix about the recovered axis, gaps longer than the turns' spacing: by unrolled angle.
+void useHelixOrder(const Points3& candidates, const Axis& axis, curves::CurveOrderingResult& order) {
+  const auto helix = curves::orderAsHelix(candidates, axis, order.order.order);
+  if (!helix || helix->order == order.order.order) return;
+  order.order.order = helix->order;
+  order.order.closed = false;
+  order.closure.closed = false;
+  order.closure.weak = false;
+  order.closure.reason = "open: a helix of " + std::to_string(helix->turns) + " turns about the axis";
+  if (order.parameter.empty()) return;
+  order.parameter.assign(helix->order.size(), 0.0);
+  for (std::size_t q = 1; q < helix->order.size(); ++q)
+    order.parameter[q] =
+        order.parameter[q - 1] + (candidates[helix->order[q]] - candidates[helix->order[q - 1]]).norm();
+}
+
 // kRobust: along the curve (helices, seams), counter-clockwise about the recovered axis.
 OrderStageResult alongCurve(const Points3& candidates, const OrderStageConfig& config, PlanReport& report) {
   curves::CurveOrderingConfig ordering;
@@ -48,7 +65,8 @@ OrderStageResult alongCurve(const Points3& candidates, const OrderStageConfig& c
   ordering.max_gap = config.max_gap;
   ordering.min_curve_points = config.min_targets;
   if (config.has_axis) ordering.axis = config.axis;
-  const curves::CurveOrderingResult order = curves::orderAlongCurve(candidates, ordering);
+  curves::CurveOrderingResult order = curves::orderAlongCurve(candidates, ordering);
+  if (config.has_axis && !config.dense) useHelixOrder(candidates, config.axis, order);
   if (config.dense && !config.largest_curve) checkStrayCurves(order.curve_sizes, config.stray_curve_fraction);
   report.closed = order.order.closed;
   report.largest_gap = order.order.largest_gap;

@@ -79,13 +79,25 @@ TEST(SpikeFilter, HairpinTurnWithItsNeighboursFarApartIsNoSpike) {
   EXPECT_EQ(findSpikes(points, false), (std::vector<std::size_t>{4}));
 }
 
-TEST(SpikeFilter, EndsOfAnOpenCurveNeverButOfAClosedOneYes) {
-  // An open curve's end pushed far off is no spike (its path does not come back); on a closed curve the
-  // first target has two neighbours like any other.
+TEST(SpikeFilter, AnOpenCurvesEndPushedOffItsLineIsOneAsIsAClosedOnesFirst) {
+  // An open curve's end pushed 10 off, at right angles: it leaves the line of the next two targets by
+  // 90 - 3 degrees (over 60) and stands about 10 off it, more than their spacing (2). An outlier the surface
+  // fit could not see; an end that runs on along the curve, however far, stays.
   for (const std::size_t end : {std::size_t{0}, std::size_t{59}}) {
     Points3 points = arc(false);
     pushOff(points, end, 10.0);
-    EXPECT_TRUE(findSpikes(points, false).empty()) << end;
+    EXPECT_EQ(findSpikes(points, false), (std::vector<std::size_t>{end})) << end;
+    Points3 along = arc(false);
+    const Eigen::Vector3d out =
+        end == 0 ? Eigen::Vector3d(0, -1, 0) : Eigen::Vector3d(-std::sin(0.05 * 59), std::cos(0.05 * 59), 0);
+    along[end] += 10.0 * out;  // a long last step along the tangent
+    EXPECT_TRUE(findSpikes(along, false).empty()) << end;
+    Points3 near = arc(false);
+    pushOff(near, end, 1.5);  // off by less than the spacing: noise at an end
+    EXPECT_TRUE(findSpikes(near, false).empty()) << end;
+    SpikeConfig never;
+    never.min_end_turn_deg = 180.0;
+    EXPECT_TRUE(findSpikes(points, false, never).empty()) << end;
   }
   Points3 loop = arc(true);
   pushOff(loop, 0, 10.0);

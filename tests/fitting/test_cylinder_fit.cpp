@@ -296,3 +296,33 @@ TEST(TwoPeriodClosedWave, TheCylinderTheLoopGoesRoundWinsOverTheOneAcrossIt) {
 
 }  // namespace
 }  // namespace spacecurve::fitting
+
+namespace spacecurve::fitting {
+namespace {
+
+// A seam without axial wave: a circular arc of 35-50 degrees on one plane, with noise. The cylinder it
+// lies on has its axis along the plane's normal through the circle's centre (refinement from the direction
+// search used to drift to a radius past the limits: "no cylinder found").
+TEST(PlanarArc, TheArcsOwnCylinderIsFoundWhereRefinementWouldDrift) {
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> radius(40.0, 95.0), span(35.0, 50.0), unit(0.0, 1.0);
+    const test::TrueCylinder truth = test::tiltedCylinder(rng, radius(rng), 25.0, 10.0);
+    const double arc = span(rng) * M_PI / 180.0;
+    std::normal_distribution<double> noise(0.0, 0.08);
+    Points3 points;
+    for (int i = 0; i < 90; ++i) {
+      const double t = arc * unit(rng);
+      points.push_back(truth.axis.point + truth.radius * (std::cos(t) * truth.e1 + std::sin(t) * truth.e2) +
+                       Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    }
+    CylinderFitResult fit;
+    ASSERT_NO_THROW(fit = fitCylinder(points, nullptr, CylinderFitConfig{})) << "seed " << seed;
+    EXPECT_NEAR(fit.model.radius, truth.radius, 0.03 * truth.radius) << "seed " << seed;
+    EXPECT_LT(axisAngleDeg(fit.model.axis.direction, truth.axis.direction), 3.0) << "seed " << seed;
+    EXPECT_GE(fit.inliers.size(), 85u) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace spacecurve::fitting

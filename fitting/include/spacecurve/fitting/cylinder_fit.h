@@ -99,6 +99,10 @@ struct CylinderFitResult {
   std::vector<std::size_t> inliers;  ///< indices into the input, ascending
   std::size_t hypotheses = 0;        ///< hypotheses scored
   bool used_normals = false;         ///< whether 2-point hypotheses from normals were used
+  /// Without normals: the points make an arc on one plane and the cylinder is the arc's own (axis along
+  /// the plane's normal through the circle's centre); its radius may then exceed the points' extent up to
+  /// 5 times it where no radius_max is given (an arc of under 60 degrees is shorter than its radius).
+  bool planar_arc = false;
   /// With normals: how the cylinder's patch in the working sample looks (0 without normals).
   std::size_t patch_points = 0;       ///< connected sample points with radial normals within the threshold
   double coverage_deg = 0.0;          ///< angle about the axis they cover
