@@ -147,7 +147,7 @@ Contender contender(const Points3& points, const std::vector<std::size_t>& subse
 // radially from the true surface slide along that one and score for it. A curve covers a cylinder's whole
 // turn only where the part is round under it, so a contender covering at least kRoundCoverageDeg is taken
 // over a best one covering less than half a turn when it holds kRoundInlierShare of its inliers.
-constexpr double kRoundCoverageDeg = 300.0;
+constexpr double kRoundCoverageDeg = 270.0;
 constexpr double kRoundInlierShare = 0.9;
 
 // Points on one plane up to their noise lie on many cylinders: every one whose section with the plane is
@@ -157,9 +157,29 @@ constexpr double kRoundInlierShare = 0.9;
 // needs no more than the arc, is taken whenever it keeps kPlanarInlierShare of the best one's inliers.
 constexpr double kPlanarInlierShare = 0.95;
 
+// MSAC charges every point outside the coarse threshold its square: a cylinder that leaves the outliers
+// out (its own robust threshold tight) scores worse than a wrong one wide enough to take them in. Of the
+// contenders that keep kTightInlierShare of the most inliers any keeps, one whose threshold is under
+// kTightThresholdRatio of the best-scored one's explains the same points with less noise and is taken.
+constexpr double kTightInlierShare = 0.9;
+constexpr double kTightThresholdRatio = 0.9;
+
+const Contender& tightest(const std::vector<Contender>& contenders, const Contender& best) {
+  std::size_t most = 0;
+  for (const Contender& c : contenders) most = std::max(most, c.inliers);
+  const Contender* tight = &best;
+  for (const Contender& c : contenders)
+    if (static_cast<double>(c.inliers) >= kTightInlierShare * static_cast<double>(most) &&
+        c.settled.threshold < kTightThresholdRatio * best.settled.threshold &&
+        (tight == &best || c.settled.threshold < tight->settled.threshold))
+      tight = &c;
+  return *tight;
+}
+
 const Contender& bestScored(const std::vector<Contender>& contenders) {
   const auto by_score = [](const Contender& a, const Contender& b) { return a.score < b.score; };
-  const Contender& best = *std::min_element(contenders.begin(), contenders.end(), by_score);
+  const Contender& best =
+      tightest(contenders, *std::min_element(contenders.begin(), contenders.end(), by_score));
   const Contender* planar = nullptr;
   for (const Contender& c : contenders)
     if (c.planar &&
