@@ -157,7 +157,7 @@ target_link_libraries(test_planner PRIVATE nlohmann_json::nlohmann_json spacecur
 # The quick layout study: 150 layouts (about 12 s of CPU in Release, 30 s at a load of 9 on 2 cores); fewer
 # under the sanitizers.
 if(SPACECURVE_SANITIZE OR SPACECURVE_BUILD_FUZZERS)
-  target_compile_definitions(test_planner PRIVATE SPACECURVE_QUICK_STUDY_LAYOUTS=20)
+  target_compile_definitions(test_planner PRIVATE SPACECURVE_QUICK_STUDY_LAYOUTS=20 SPACECURVE_SANITIZED_BUILD)
 else()
   target_compile_definitions(test_planner PRIVATE SPACECURVE_QUICK_STUDY_LAYOUTS=150)
 endif()

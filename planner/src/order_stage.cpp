@@ -42,14 +42,20 @@ OrderStageResult byAngle(const Points3& candidates, const OrderStageConfig& conf
 }
 
 // Targets on a helix about the recovered axis, gaps longer than the turns' spacing: by unrolled angle.
-void useHelixOrder(const Points3& candidates, const Axis& axis, curves::CurveOrderingResult& order) {
+void useHelixOrder(const Points3& candidates, const Axis& axis, bool configured,
+                   curves::CurveOrderingResult& order) {
   const auto helix = curves::orderAsHelix(candidates, axis, order.order.order);
   if (!helix || helix->order == order.order.order) return;
   order.order.order = helix->order;
   order.order.closed = false;
   order.closure.closed = false;
-  order.closure.weak = false;
-  order.closure.reason = "open: a helix of " + std::to_string(helix->turns) + " turns about the axis";
+  if (!configured) {
+    order.closure.weak = false;
+    std::ostringstream turns;
+    turns.precision(3);
+    turns << helix->turns;
+    order.closure.reason = "open: a helix of " + turns.str() + " turns about the axis";
+  }
   if (order.parameter.empty()) return;
   order.parameter.assign(helix->order.size(), 0.0);
   for (std::size_t q = 1; q < helix->order.size(); ++q)
@@ -66,7 +72,8 @@ OrderStageResult alongCurve(const Points3& candidates, const OrderStageConfig& c
   ordering.min_curve_points = config.min_targets;
   if (config.has_axis) ordering.axis = config.axis;
   curves::CurveOrderingResult order = curves::orderAlongCurve(candidates, ordering);
-  if (config.has_axis && !config.dense) useHelixOrder(candidates, config.axis, order);
+  if (config.has_axis && !config.dense && config.closure != curves::Closure::kClosed)  // a helix is open
+    useHelixOrder(candidates, config.axis, config.closure == curves::Closure::kOpen, order);
   if (config.dense && !config.largest_curve) checkStrayCurves(order.curve_sizes, config.stray_curve_fraction);
   report.closed = order.order.closed;
   report.largest_gap = order.order.largest_gap;

@@ -234,8 +234,40 @@ TEST(LayoutStudy, QuickStudyMeetsTheAdequacyGoalsAndHoldsTheMeasuredLevel) {
   };
   EXPECT_GE(all.adequacy.adequateWithinShare(), floor(goals.adequate_within, all.adequacy.adequate));
   EXPECT_GE(all.adequacy.exceedingFlaggedShare(), floor(goals.exceeding_flagged, all.adequacy.exceeding));
-  EXPECT_GE(all.successShare(), 0.95);
+  // Success: the 2,000-layout study's 99.6 % (seeds 1-2000) holds seeds 1-150 at 100 %; the floor leaves
+  // room for 2 of 150 (1 of the sanitizer tree's 20), not for a family's worth.
+  EXPECT_GE(all.successShare(), all.layouts >= 100 ? 0.985 : 0.95);
   EXPECT_GE(all.adequacy.adequateTangentShare(), 0.97);
+}
+
+}  // namespace
+}  // namespace spacecurve::test
+
+namespace spacecurve::test {
+namespace {
+
+// Layouts of the 2,000-layout study that failed before the fixes named; judged against their own truth.
+// Under the sanitizers (clang rounding) only the ordering and spike cases, which do not hinge on a fit's
+// score margin.
+TEST(LayoutStudy, LayoutsThatFailedBeforeThisRoundArePlannedAlongTheirTruth) {
+  struct Case {
+    std::uint64_t seed;
+    const char* was;
+  };
+  const Case cases[] = {
+      {146, "helix, a 92 gap against a pitch of 89: the order jumped turns (orderAsHelix)"},
+      {821, "helix: the order started mid-curve and jumped a turn (orderAsHelix)"},
+      {212, "open seam, an outlier 6.7 off as its first target (an end spike)"},
+#ifndef SPACECURVE_SANITIZED_BUILD
+      {392, "open seam on one plane: no cylinder found (the arc's own cylinder)"},
+      {1645, "2-period closed wave: R 199 for 91 (a round contender covering 290 degrees)"},
+      {1987, "open seam: R 158 for 70, an outlier kept (the tighter contender)"},
+#endif
+  };
+  for (const Case& c : cases) {
+    const LayoutEvaluation e = evaluateLayout(generateLayout(c.seed));
+    EXPECT_EQ(e.outcome, LayoutOutcome::kSuccess) << "seed " << c.seed << " (" << c.was << "): " << e.message;
+  }
 }
 
 }  // namespace
