@@ -662,7 +662,7 @@ void decideClosure(const Points3& points, const Points3& at, const std::vector<I
   for (const double step : steps) step_sums.add(step);
   const double largest_step = steps.empty() ? 0.0 : *std::max_element(steps.begin(), steps.end());
   order.largest_gap = std::max(closing, largest_step);
-  const double end_radius = std::max(closing, 3.0 * step_sums.mean());
+  const double end_radius = 3.0 * step_sums.mean();
   result.closure = closureEvidence(
       points[order.order.front()], pathEnd(points, order.order, true, end_radius), points[order.order.back()],
       pathEnd(points, order.order, false, end_radius), step_sums, largest_step, config.evidence);

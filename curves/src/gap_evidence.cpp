@@ -60,6 +60,18 @@ double continuationAngleDeg(const Eigen::Vector3d& a, const std::optional<Eigen:
   return std::max(angle(*da, g), angle(*db, -g));
 }
 
+namespace {
+
+// The angle between the direction in which the curve leaves through `end` and the chord to `other`.
+double endAngleDeg(const Eigen::Vector3d& end, const std::optional<Eigen::Vector3d>& leaves,
+                   const Eigen::Vector3d& other) {
+  const Eigen::Vector3d chord = other - end;
+  if (!leaves || !(chord.norm() > 0.0)) return 180.0;
+  return std::acos(std::clamp(leaves->dot(chord.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+}  // namespace
+
 ClosureEvidence closureEvidence(const Eigen::Vector3d& first, const std::optional<Eigen::Vector3d>& end_first,
                                 const Eigen::Vector3d& last, const std::optional<Eigen::Vector3d>& end_last,
                                 const GapSums& sums, double largest_internal,
@@ -78,7 +90,10 @@ ClosureEvidence closureEvidence(const Eigen::Vector3d& first, const std::optiona
   const double ratio = e.outlier_gap > 0.0 ? e.closing_gap / e.outlier_gap : 0.0;
   const bool smooth = e.continuation_deg <= config.smooth_continuation_deg;
   const bool small_gap = ratio <= (smooth ? config.smooth_gap_ratio : 1.0);
-  const bool continues = e.continuation_deg <= config.closing_continuation_deg;
+  const double mean_deg = 0.5 * (endAngleDeg(last, end_last, first) + endAngleDeg(first, end_first, last));
+  const bool continues =
+      e.continuation_deg <= config.closing_continuation_deg ||
+      (e.continuation_deg <= config.lenient_continuation_deg && mean_deg <= config.lenient_mean_deg);
   const bool short_gap = e.closing_gap <= 0.2 * (sums.sum + e.closing_gap);
   e.closed = sums.count >= 2 && small_gap && continues && short_gap;
   e.weak =

@@ -216,6 +216,33 @@ TEST(GapEvidence, ClosingSegmentThatTurnsTheEndsBackStaysOpen) {
   EXPECT_NEAR(loop.continuation_deg, 0.0, 1e-9);
 }
 
+TEST(GapEvidence, OneEndLaggingPastNinetyDegreesClosesWhereTheOtherContinuesWell) {
+  // A sparse loop: the closing chord from last (0, 1) to first (0, 0) along -y; the last end leaves along -y
+  // turned 30 degrees (continues well), the first end's direction lags 95 degrees past the chord. The
+  // larger angle is over 90 but within 100 and the two average 62.5: closed. Ends a hairpin's way (both
+  // just past 90: 92 and 92, or 95 and 95) stay open; so does a first end at 105.
+  GapSums sums;
+  for (int i = 0; i < 41; ++i) sums.add(1.0);
+  const Eigen::Vector3d first(0, 0, 0), last(0, 1, 0);
+  const auto at = [](double deg_from_minus_y, double side) {  // a unit direction deg away from -y
+    const double a = deg_from_minus_y * M_PI / 180.0;
+    return Eigen::Vector3d(side * std::sin(a), -std::cos(a), 0.0);
+  };
+  const auto closes = [&](double last_deg, double first_deg) {  // first's angle is from +y (towards last)
+    const Eigen::Vector3d leave_last = at(last_deg, 1.0), leave_first = -at(first_deg, 1.0);
+    return closureEvidence(first, leave_first, last, leave_last, sums, 1.0);
+  };
+  const ClosureEvidence lagging = closes(30.0, 95.0);
+  EXPECT_TRUE(lagging.closed) << lagging.reason;
+  EXPECT_NEAR(lagging.continuation_deg, 95.0, 1e-9);
+  EXPECT_FALSE(closes(92.0, 92.0).closed);
+  EXPECT_FALSE(closes(95.0, 95.0).closed);
+  EXPECT_FALSE(closes(30.0, 105.0).closed);
+  GapEvidenceConfig strict;
+  strict.lenient_continuation_deg = 90.0;
+  EXPECT_FALSE(closureEvidence(first, -at(95.0, 1.0), last, at(30.0, 1.0), sums, 1.0, strict).closed);
+}
+
 TEST(GapEvidence, TooFewGapsNeverClose) {
   GapSums one;
   one.add(1.0);
