@@ -113,8 +113,12 @@ ClosureEvidence closureEvidence(const Eigen::Vector3d& first, const std::optiona
   else if (!small_gap)
     e.reason = "open: " + gaps;
   else if (!continues)
-    e.reason = fmt::format("open: a closing segment would turn the ends by {:.3g} deg (more than {:.3g})",
-                           e.continuation_deg, config.closing_continuation_deg);
+    e.reason = fmt::format(
+        "open: a closing segment would turn the ends by {:.3g} deg (more than {:.3g}, or up to {:.3g} only "
+        "where "
+        "the two ends average {:.3g} or less)",
+        e.continuation_deg, config.closing_continuation_deg, config.lenient_continuation_deg,
+        config.lenient_mean_deg);
   else
     e.reason =
         fmt::format("open: the closing gap {:.4g} is over a fifth of the curve's length", e.closing_gap);

@@ -87,10 +87,12 @@ std::optional<HelixOrdering> orderAsHelix(const Points3& points, const Axis& axi
                                           const HelixOrderingConfig& config) {
   const std::size_t k = order.size();
   if (k < 8) return std::nullopt;
+  if (!(axis.direction.norm() > 0.0)) return std::nullopt;
+  const Eigen::Vector3d along = axis.direction.normalized();  // angleAbout normalises it too
   Cylindrical cyl{std::vector<double>(k), std::vector<double>(k)};
   for (std::size_t q = 0; q < k; ++q) {
     cyl.theta[q] = angleAbout(axis, points[order[q]]);
-    cyl.h[q] = (points[order[q]] - axis.point).dot(axis.direction);
+    cyl.h[q] = (points[order[q]] - axis.point).dot(along);
   }
   const std::optional<double> first_slope = stepSlope(cyl);
   if (!first_slope) return std::nullopt;

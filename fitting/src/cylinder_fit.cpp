@@ -167,9 +167,10 @@ constexpr double kTightThresholdRatio = 0.9;
 const Contender& tightest(const std::vector<Contender>& contenders, const Contender& best) {
   std::size_t most = 0;
   for (const Contender& c : contenders) most = std::max(most, c.inliers);
+  const double needed = kTightInlierShare * static_cast<double>(std::max(most, best.inliers));
   const Contender* tight = &best;
   for (const Contender& c : contenders)
-    if (static_cast<double>(c.inliers) >= kTightInlierShare * static_cast<double>(most) &&
+    if (static_cast<double>(c.inliers) >= needed &&
         c.settled.threshold < kTightThresholdRatio * best.settled.threshold &&
         (tight == &best || c.settled.threshold < tight->settled.threshold))
       tight = &c;

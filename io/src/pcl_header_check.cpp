@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string_view>
@@ -347,8 +348,12 @@ void addPlyProperty(std::vector<PlyElement>& elements, const std::vector<std::st
     e.properties.push_back(t.size() >= 5 ? t[4] : "?");
     if (t.size() >= 3 && kSizes.count(t[2]))
       e.size += static_cast<std::uint64_t>(kSizes.at(t[2]));  // the item count
+    // PCL's parser takes unsigned 8, 16 and 32 bit and signed 32 bit counts only.
+    static const std::map<std::string, int> kCountSizes{{"uchar", 1},  {"uint8", 1}, {"ushort", 2},
+                                                        {"uint16", 2}, {"uint", 4},  {"uint32", 4},
+                                                        {"int", 4},    {"int32", 4}};
     e.layout.push_back({true, t.size() >= 4 && kSizes.count(t[3]) ? kSizes.at(t[3]) : 0,
-                        t.size() >= 3 && kSizes.count(t[2]) ? kSizes.at(t[2]) : 0});
+                        t.size() >= 3 && kCountSizes.count(t[2]) ? kCountSizes.at(t[2]) : 0});
   } else if (t.size() == 3 && kSizes.count(t[1])) {
     e.size += static_cast<std::uint64_t>(kSizes.at(t[1]));
     e.properties.push_back(t[2]);
@@ -440,35 +445,55 @@ std::string listChange(const std::string& name, std::uint64_t vertex, std::uint6
          "; expected the same count in every vertex (PCL's reader sizes every point by the first)";
 }
 
-std::uint64_t readCount(std::ifstream& in, int size, bool big_endian) {
+// A list's item count (false where the file ends first).
+bool readCount(std::ifstream& in, int size, bool big_endian, std::uint64_t& value) {
   unsigned char bytes[8] = {};
   in.read(reinterpret_cast<char*>(bytes), size);
-  std::uint64_t value = 0;
+  if (in.gcount() != size) return false;
+  value = 0;
   for (int b = 0; b < size; ++b)
     value |= static_cast<std::uint64_t>(bytes[big_endian ? size - 1 - b : b]) << (8 * b);
-  return value;
+  return true;
 }
 
+bool skipBytes(std::ifstream& in, std::uint64_t n) {
+  if (n > static_cast<std::uint64_t>(std::numeric_limits<std::streamsize>::max())) return false;
+  in.ignore(static_cast<std::streamsize>(n));
+  return static_cast<std::uint64_t>(in.gcount()) == n;
+}
+
+// A binary body that ends inside an element (its lists' counts ask for more than the file holds).
+InputError truncated(const std::string& path, const std::string& element, std::uint64_t r) {
+  return InputError(path, 0, 0,
+                    "truncated binary PLY: the file ends inside " + element + " " + std::to_string(r) +
+                        " (its lists hold more than the file); expected the whole element");
+}
+
+// The binary body up to the vertices' end: a vertex list count that changes, or a body that ends inside it,
+// is refused; a count type PCL's parser does not take is left to PCL to report.
 void checkBinaryVertexLists(std::ifstream& in, const std::string& path, const PlyHeader& h,
                             std::vector<PlyElement>::const_iterator vertex) {
   const bool big = h.format == "binary_big_endian";
   for (auto e = h.elements.begin(); e != h.elements.end(); ++e) {
+    if (e->layout.empty()) continue;
     std::vector<std::uint64_t> first;
-    for (std::uint64_t r = 0; r < e->count && in; ++r) {
+    for (std::uint64_t r = 0; r < e->count; ++r) {
       std::size_t list = 0;
       for (std::size_t q = 0; q < e->layout.size(); ++q) {
         const PlyElement::Layout& p = e->layout[q];
+        std::uint64_t count = 0;
         if (!p.list) {
-          in.seekg(p.size, std::ios::cur);
+          if (!skipBytes(in, static_cast<std::uint64_t>(p.size))) throw truncated(path, e->name, r);
           continue;
         }
-        if (p.count_size == 0 || p.size == 0) return;  // unknown types: PCL's parser refuses the header
-        const std::uint64_t count = readCount(in, p.count_size, big);
+        if (p.count_size == 0 || p.size == 0) return;
+        if (!readCount(in, p.count_size, big, count)) throw truncated(path, e->name, r);
         if (e == vertex && r == 0) first.push_back(count);
-        if (e == vertex && r > 0 && count != first[list])
+        if (e == vertex && r > 0 && list < first.size() && count != first[list])
           throw InputError(path, 0, 0, listChange(e->properties[q], r, count, first[list]));
         ++list;
-        in.seekg(static_cast<std::streamoff>(count * static_cast<std::uint64_t>(p.size)), std::ios::cur);
+        if (count > (1ull << 32) || !skipBytes(in, count * static_cast<std::uint64_t>(p.size)))
+          throw truncated(path, e->name, r);
       }
     }
     if (e == vertex) return;
@@ -495,6 +520,8 @@ void checkAsciiVertexLists(std::ifstream& in, const std::string& path, const Ply
       if (!toCount(t[at], count)) return;  // PCL's parser reports it
       if (r == 0)
         first.push_back(count);
+      else if (list >= first.size())
+        return;  // a short first line: PCL's parser reports it
       else if (count != first[list])
         throw InputError(path, number, 0, listChange(vertex->properties[q], r, count, first[list]));
       ++list;

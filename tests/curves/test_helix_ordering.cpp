@@ -78,7 +78,9 @@ TEST(HelixOrdering, AGapLongerThanTheTurnsSpacingIsCrossedAlongTheHelix) {
 
 TEST(HelixOrdering, TheOppositeHandTravelsCounterClockwiseToo) {
   const Layout l = helixWithGap(3, -60.0);
-  const auto helix = orderAsHelix(l.points, l.axis, byTrueAngle(l));
+  std::vector<std::size_t> first = byTrueAngle(l);
+  std::reverse(first.begin() + 30, first.begin() + 50);  // a stretch the wrong way round
+  const auto helix = orderAsHelix(l.points, l.axis, first);
   ASSERT_TRUE(helix.has_value());
   EXPECT_TRUE(advances(l, helix->order));
   EXPECT_NEAR(helix->pitch, -60.0, 0.1);
@@ -112,19 +114,21 @@ TEST(HelixOrdering, NoHelixNoOrder) {
   EXPECT_FALSE(orderAsHelix(varying.points, varying.axis, byTrueAngle(varying)).has_value());
 }
 
-TEST(HelixOrdering, TheSpanningTreeAloneJumpsTheTurnsThere) {
-  // Why the planner takes the helix order: the tree's order of the same layout goes across the turns.
-  const Layout l = helixWithGap(1, 60.0);
-  const CurveOrderingResult tree = orderAlongCurve(l.points);
-  std::vector<std::size_t> truth = byTrueAngle(l);
-  const auto reversed_of = [](std::vector<std::size_t> v) {
-    std::reverse(v.begin(), v.end());
-    return v;
-  };
-  EXPECT_FALSE(advances(l, tree.order.order) || advances(l, reversed_of(tree.order.order)));
-  const auto helix = orderAsHelix(l.points, l.axis, tree.order.order);
+TEST(HelixOrdering, TheSpanningTreesOrderIsAFirstOrderItCorrects) {
+  // The planner's use: the tree order of the layout (whatever its errors across the gap) in, the helix out.
+  {
+    const Layout l = helixWithGap(1, 60.0);
+    const auto helix = orderAsHelix(l.points, l.axis, orderAlongCurve(l.points).order.order);
+    ASSERT_TRUE(helix.has_value());
+    EXPECT_TRUE(advances(l, helix->order));
+  }
+  // The axis given with a length other than 1: the same order and pitch.
+  const Layout l = helixWithGap(2, 60.0);
+  Axis scaled = l.axis;
+  scaled.direction *= 7.0;
+  const auto helix = orderAsHelix(l.points, scaled, byTrueAngle(l));
   ASSERT_TRUE(helix.has_value());
-  EXPECT_TRUE(advances(l, helix->order));
+  EXPECT_NEAR(helix->pitch, 60.0, 0.1);
 }
 
 }  // namespace

@@ -81,8 +81,8 @@ TEST(SpikeFilter, HairpinTurnWithItsNeighboursFarApartIsNoSpike) {
 
 TEST(SpikeFilter, AnOpenCurvesEndPushedOffItsLineIsOneAsIsAClosedOnesFirst) {
   // An open curve's end pushed 10 off, at right angles: it leaves the line of the next two targets by
-  // 90 - 3 degrees (over 60) and stands about 10 off it, more than their spacing (2). An outlier the surface
-  // fit could not see; an end that runs on along the curve, however far, stays.
+  // about 80 degrees (over 60) and stands about 10 off it, more than their spacing (2). An outlier the
+  // surface fit could not see; an end that runs on along the curve, however far, stays.
   for (const std::size_t end : {std::size_t{0}, std::size_t{59}}) {
     Points3 points = arc(false);
     pushOff(points, end, 10.0);

@@ -120,6 +120,21 @@ TEST_F(ReaderLimits, AHeaderClaimingBillionsOfPointsAllocatesNothing) {
   EXPECT_NE(ascii_list.find("a.ply:10: vertex 1's list property 'vertex_indices' has 3 items"),
             std::string::npos)
       << ascii_list;
+  // A short first ascii line and a count type PCL's parser refuses are left to it (no read out of bounds
+  // here); a binary file that ends inside a vertex's list is truncated.
+  const auto listMessage = [&](const std::string& name, const std::string& content) {
+    return errorOf(name, content).find("list property") != std::string::npos;
+  };
+  EXPECT_FALSE(listMessage("s.ply", "ply\nformat ascii 1.0\n" + header + "0 0 0\n1 1 1 3 7 8 9\n"));
+  const std::string float_count =
+      "element vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+      "property list float int vertex_indices\nend_header\n";
+  EXPECT_FALSE(
+      listMessage("f.ply", "ply\nformat binary_little_endian 1.0\n" + float_count + std::string(40, '\x7f')));
+  const std::string cut = errorOf("t.ply", "ply\nformat binary_little_endian 1.0\n" + header +
+                                               std::string(12, '\0') + std::string("\x01\x07\0\0\0", 5) +
+                                               std::string(12, '\0') + std::string("\x01\x07", 2));
+  EXPECT_NE(cut.find("t.ply: truncated binary PLY: the file ends inside vertex 1"), std::string::npos) << cut;
 }
 
 std::string asciiPcd(const std::string& types, const std::string& sizes, const std::string& fourth_row) {

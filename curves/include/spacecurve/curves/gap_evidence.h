@@ -73,8 +73,8 @@ struct GapEvidenceConfig {
   double closing_continuation_deg = 90.0;
   /// On a sparse loop one end's direction, taken over a few steps of a bend, may lag past 90 degrees while
   /// the other continues the closing segment well: the ends continue when the larger angle is within
-  /// lenient_continuation_deg and the two average lenient_mean_deg or less (a hairpin's parallel ends, 90
-  /// and 90, do not).
+  /// lenient_continuation_deg and the two average lenient_mean_deg or less (ends a hairpin's way, both just
+  /// past 90, do not).
   double lenient_continuation_deg = 100.0;
   double lenient_mean_deg = 85.0;  ///< see lenient_continuation_deg
   /// Where the closing segment continues both ends within smooth_continuation_deg, the closing gap may

@@ -14,8 +14,10 @@ namespace spacecurve::curves {
 /// \brief Options of orderAsHelix.
 struct HelixOrderingConfig {
   double min_turns = 1.0;  ///< the points must wind at least this often about the axis
-  /// Every point's axial distance from the helix h = c * theta + h0 (c the median slope dh/dtheta of the
-  /// first order's steps) must stay within this fraction of the pitch 2 pi |c|.
+  /// Every point's axial distance from the helix h = c * theta + h0 (c from the median slope dh/dtheta of
+  /// the first order's steps, refined by least squares over the unrolled angles) must stay within this
+  /// fraction of the pitch 2 pi |c|. One outlier that far off keeps the first order (the planner's spike
+  /// filter runs after the ordering).
   double max_phase_fraction = 0.2;
 };
 
