@@ -462,6 +462,26 @@ bool skipBytes(std::ifstream& in, std::uint64_t n) {
   return static_cast<std::uint64_t>(in.gcount()) == n;
 }
 
+// PCL's reader allots the points at first as if every vertex list held one item; the first vertex's real
+// size fixes the point only after it is read, so a first vertex whose lists need more than that allotment
+// over all vertices writes past it (the assert again, fuzz_ply_reader on a one-vertex file).
+void checkFirstVertexFits(const std::string& path, const PlyElement& vertex,
+                          const std::vector<std::uint64_t>& first) {
+  std::uint64_t allotted = 0, needed = 0;
+  std::size_t list = 0;
+  for (const PlyElement::Layout& p : vertex.layout) {
+    const auto size = static_cast<std::uint64_t>(p.size);
+    allotted += size;
+    needed += p.list ? (list < first.size() ? first[list++] : 1) * size : size;
+  }
+  if (needed > allotted * vertex.count)
+    throw InputError(path, 0, 0,
+                     "the first vertex's lists hold " + std::to_string(needed) +
+                         " bytes, more than PCL's reader " + "allots for all " +
+                         std::to_string(vertex.count) + " vertices (" +
+                         std::to_string(allotted * vertex.count) + "); expected lists that fit");
+}
+
 // A binary body that ends inside an element (its lists' counts ask for more than the file holds).
 InputError truncated(const std::string& path, const std::string& element, std::uint64_t r) {
   return InputError(path, 0, 0,
@@ -496,7 +516,10 @@ void checkBinaryVertexLists(std::ifstream& in, const std::string& path, const Pl
           throw truncated(path, e->name, r);
       }
     }
-    if (e == vertex) return;
+    if (e == vertex) {
+      checkFirstVertexFits(path, *e, first);
+      return;
+    }
   }
 }
 
@@ -527,6 +550,7 @@ void checkAsciiVertexLists(std::ifstream& in, const std::string& path, const Ply
       ++list;
       at += 1 + count;
     }
+    if (r == 0) checkFirstVertexFits(path, *vertex, first);
   }
 }
 

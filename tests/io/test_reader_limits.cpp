@@ -135,6 +135,19 @@ TEST_F(ReaderLimits, AHeaderClaimingBillionsOfPointsAllocatesNothing) {
                                                std::string(12, '\0') + std::string("\x01\x07\0\0\0", 5) +
                                                std::string(12, '\0') + std::string("\x01\x07", 2));
   EXPECT_NE(cut.find("t.ply: truncated binary PLY: the file ends inside vertex 1"), std::string::npos) << cut;
+  // One vertex whose list holds 4 items: PCL allots 12 + 4 bytes, the vertex needs 12 + 16 (fuzz_ply_reader).
+  const std::string one =
+      "element vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  const std::string big =
+      errorOf("o.ply", "ply\nformat binary_little_endian 1.0\n" + one + std::string(12, '\0') +
+                           std::string("\x04", 1) + std::string(16, '\0'));
+  EXPECT_NE(big.find("o.ply: the first vertex's lists hold 28 bytes, more than PCL's reader allots for all 1 "
+                     "vertices (16)"),
+            std::string::npos)
+      << big;
+  EXPECT_NE(errorOf("p.ply", "ply\nformat ascii 1.0\n" + one + "0 0 0 4 1 2 3 4\n").find("hold 28 bytes"),
+            std::string::npos);
 }
 
 std::string asciiPcd(const std::string& types, const std::string& sizes, const std::string& fourth_row) {
