@@ -8,11 +8,13 @@
 #include <numeric>
 #include <string>
 
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/parallel.h"
 #include "spacecurve/common/statistics.h"
+#include "spacecurve/curves/helix_ordering.h"
 #include "spacecurve/curves/morton_knn.h"
 #include "spacecurve/curves/radix_sort.h"
 
@@ -648,6 +650,30 @@ std::vector<Id> travelOrder(const Renumbered& r, const Adjacency& adj, const std
   return vertex;
 }
 
+// Targets on a helix about config.axis, a gap longer than the turns' spacing: by unrolled angle (the tree
+// order bridges such a gap across to the next turn). The parameter becomes the arc length along the chords.
+// Returns the turns; none where the points are no helix, or a step of the helix order is longer than
+// config.max_gap.
+std::optional<double> unrollHelix(const Points3& points, const Renumbered& r,
+                                  const CurveOrderingConfig& config, std::vector<Id>& vertex,
+                                  CurveOrderingResult& result) {
+  if (!config.axis || !config.unroll_helix || config.closure == Closure::kClosed) return std::nullopt;
+  const auto helix = orderAsHelix(points, *config.axis, result.order.order);
+  if (!helix) return std::nullopt;  // (the tree's order may already be the helix's: it is open all the same)
+  std::vector<Id> vertex_of(points.size(), kNone);
+  for (const Id v : vertex) vertex_of[r.perm[v]] = v;
+  std::vector<double> parameter(helix->order.size(), 0.0);
+  for (std::size_t q = 1; q < helix->order.size(); ++q) {
+    const double step = (points[helix->order[q]] - points[helix->order[q - 1]]).norm();
+    if (config.max_gap > 0.0 && step > config.max_gap) return std::nullopt;  // the user's break
+    parameter[q] = parameter[q - 1] + step;
+  }
+  result.order.order = helix->order;
+  result.parameter = std::move(parameter);
+  for (std::size_t q = 0; q < vertex.size(); ++q) vertex[q] = vertex_of[helix->order[q]];
+  return helix->turns;
+}
+
 // Steps, closure: whether the ordered curve closes (config.closure, or the evidence of its ends).
 void decideClosure(const Points3& points, const Points3& at, const std::vector<Id>& vertex,
                    const CurveOrderingConfig& config, CurveOrderingResult& result) {
@@ -733,7 +759,15 @@ CurveOrderingResult orderAlongCurve(const Points3& points, const CurveOrderingCo
   const std::vector<Id> path = backbone(adj, r.perm, pieces.start);
   std::vector<Id> vertex = travelOrder(r, adj, path, pieces.size_of[pieces.root], result);
   untangleNeighbours(r.points, vertex, result.order.order);
+  const std::optional<double> helix_turns = unrollHelix(points, r, config, vertex, result);
   decideClosure(points, r.points, vertex, config, result);
+  if (helix_turns) {  // open whatever the ends say (a configured closed curve skips the helix order)
+    result.closure.closed = result.order.closed = false;
+    result.closure.weak = false;
+    result.closure.reason =
+        fmt::format("{}a helix of {:.3g} turns about the axis",
+                    config.closure == Closure::kOpen ? "open as configured: " : "open: ", *helix_turns);
+  }
   orient(r.points, vertex, config, result);
   result.largest_gaps = largestGaps(points, result.order, 5);
   return result;

@@ -25,6 +25,18 @@ double outlierGapLength(const GapSums& sums, double alpha, std::size_t among) {
   return sums.mean() / k * boost::math::gamma_q_inv(k, q);
 }
 
+namespace {
+
+// The angle between the direction in which the curve leaves through `end` and the chord to `other`.
+double endAngleDeg(const Eigen::Vector3d& end, const std::optional<Eigen::Vector3d>& leaves,
+                   const Eigen::Vector3d& other) {
+  const Eigen::Vector3d chord = other - end;
+  if (!leaves || !(chord.norm() > 0.0)) return 180.0;
+  return std::acos(std::clamp(leaves->dot(chord.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+}  // namespace
+
 std::optional<Eigen::Vector3d> endDirection(const Eigen::Vector3d& end, const Points3& near) {
   if (near.empty()) return std::nullopt;
   Eigen::Vector3d centroid = end;
@@ -51,26 +63,8 @@ std::optional<Eigen::Vector3d> endDirection(const Eigen::Vector3d& end, const Po
 
 double continuationAngleDeg(const Eigen::Vector3d& a, const std::optional<Eigen::Vector3d>& da,
                             const Eigen::Vector3d& b, const std::optional<Eigen::Vector3d>& db) {
-  const Eigen::Vector3d chord = b - a;
-  if (!da || !db || !(chord.norm() > 0.0)) return 180.0;
-  const Eigen::Vector3d g = chord.normalized();
-  const auto angle = [](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
-    return std::acos(std::clamp(x.dot(y), -1.0, 1.0)) * 180.0 / M_PI;
-  };
-  return std::max(angle(*da, g), angle(*db, -g));
+  return std::max(endAngleDeg(a, da, b), endAngleDeg(b, db, a));
 }
-
-namespace {
-
-// The angle between the direction in which the curve leaves through `end` and the chord to `other`.
-double endAngleDeg(const Eigen::Vector3d& end, const std::optional<Eigen::Vector3d>& leaves,
-                   const Eigen::Vector3d& other) {
-  const Eigen::Vector3d chord = other - end;
-  if (!leaves || !(chord.norm() > 0.0)) return 180.0;
-  return std::acos(std::clamp(leaves->dot(chord.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
-}
-
-}  // namespace
 
 ClosureEvidence closureEvidence(const Eigen::Vector3d& first, const std::optional<Eigen::Vector3d>& end_first,
                                 const Eigen::Vector3d& last, const std::optional<Eigen::Vector3d>& end_last,

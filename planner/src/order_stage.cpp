@@ -1,14 +1,11 @@
 // The order stage of plan(): the targets in travel order (by angle about the axis, or along the curve), the
 // targets' noise, and the spikes the ordering threaded onto the curve.
 #include <algorithm>
-#include <numeric>
 #include <sstream>
 #include <string>
 
 #include "pick.h"
 #include "spacecurve/common/error.h"
-#include "spacecurve/common/statistics.h"
-#include "spacecurve/curves/helix_ordering.h"
 #include "spacecurve/curves/spike_filter.h"
 #include "spacecurve/fitting/noise_estimate.h"
 #include "spacecurve/planner/plan_stages.h"
@@ -43,42 +40,6 @@ OrderStageResult byAngle(const Points3& candidates, const OrderStageConfig& conf
   return {pick(candidates, order.order), {}, order.closed};
 }
 
-// Targets on a helix about the recovered axis, gaps longer than the turns' spacing: by unrolled angle.
-void useHelixOrder(const Points3& candidates, const Axis& axis, bool configured, double max_gap,
-                   curves::CurveOrderingResult& order) {
-  const auto helix = curves::orderAsHelix(candidates, axis, order.order.order);
-  if (!helix || helix->order == order.order.order) return;
-  const std::vector<std::size_t>& o = helix->order;
-  std::vector<double> steps(o.size() - 1);
-  for (std::size_t q = 0; q + 1 < o.size(); ++q) steps[q] = (candidates[o[q + 1]] - candidates[o[q]]).norm();
-  if (max_gap > 0.0 && *std::max_element(steps.begin(), steps.end()) > max_gap) return;  // the user's break
-  order.order.order = o;
-  order.order.closed = false;
-  order.closure.closed = false;
-  order.order.median_step = median(steps);
-  order.order.largest_gap = *std::max_element(steps.begin(), steps.end());
-  std::vector<std::size_t> by(steps.size());
-  std::iota(by.begin(), by.end(), std::size_t{0});
-  const std::size_t shown = std::min<std::size_t>(5, by.size());
-  std::partial_sort(
-      by.begin(), by.begin() + static_cast<std::ptrdiff_t>(shown), by.end(),
-      [&](std::size_t x, std::size_t y) { return steps[x] > steps[y] || (steps[x] == steps[y] && x < y); });
-  order.largest_gaps.clear();
-  for (std::size_t g = 0; g < shown; ++g)
-    order.largest_gaps.push_back(
-        {steps[by[g]], by[g], by[g] + 1, candidates[o[by[g]]], candidates[o[by[g] + 1]], 0.0, 0.0});
-  if (!configured) {
-    order.closure.weak = false;
-    std::ostringstream turns;
-    turns.precision(3);
-    turns << helix->turns;
-    order.closure.reason = "open: a helix of " + turns.str() + " turns about the axis";
-  }
-  if (order.parameter.empty()) return;
-  order.parameter.assign(o.size(), 0.0);
-  for (std::size_t q = 1; q < o.size(); ++q) order.parameter[q] = order.parameter[q - 1] + steps[q - 1];
-}
-
 // kRobust: along the curve (helices, seams), counter-clockwise about the recovered axis.
 OrderStageResult alongCurve(const Points3& candidates, const OrderStageConfig& config, PlanReport& report) {
   curves::CurveOrderingConfig ordering;
@@ -87,9 +48,8 @@ OrderStageResult alongCurve(const Points3& candidates, const OrderStageConfig& c
   ordering.max_gap = config.max_gap;
   ordering.min_curve_points = config.min_targets;
   if (config.has_axis) ordering.axis = config.axis;
-  curves::CurveOrderingResult order = curves::orderAlongCurve(candidates, ordering);
-  if (config.has_axis && !config.dense && config.closure != curves::Closure::kClosed)  // a helix is open
-    useHelixOrder(candidates, config.axis, config.closure == curves::Closure::kOpen, config.max_gap, order);
+  ordering.unroll_helix = !config.dense;  // dense samples of a band are no helix's targets
+  const curves::CurveOrderingResult order = curves::orderAlongCurve(candidates, ordering);
   if (config.dense && !config.largest_curve) checkStrayCurves(order.curve_sizes, config.stray_curve_fraction);
   report.closed = order.order.closed;
   report.largest_gap = order.order.largest_gap;

@@ -122,6 +122,18 @@ TEST(HelixOrdering, TheSpanningTreesOrderIsAFirstOrderItCorrects) {
     ASSERT_TRUE(helix.has_value());
     EXPECT_TRUE(advances(l, helix->order));
   }
+  // orderAlongCurve does it itself when given the axis: open, the helix named, --closed yes kept.
+  {
+    const Layout l = helixWithGap(1, 60.0);
+    CurveOrderingConfig along;
+    along.axis = l.axis;
+    const CurveOrderingResult r = orderAlongCurve(l.points, along);
+    EXPECT_TRUE(advances(l, r.order.order));
+    EXPECT_FALSE(r.order.closed);
+    EXPECT_NE(r.closure.reason.find("open: a helix of 2."), std::string::npos) << r.closure.reason;
+    along.closure = Closure::kClosed;
+    EXPECT_TRUE(orderAlongCurve(l.points, along).order.closed);
+  }
   // The axis given with a length other than 1: the same order and pitch.
   const Layout l = helixWithGap(2, 60.0);
   Axis scaled = l.axis;

@@ -32,6 +32,9 @@ struct CurveOrderingConfig {
   /// When set, travel is counter-clockwise about this axis and a closed curve starts at its smallest angle
   /// (as orderByAngle does); otherwise an open curve starts at the end with the smaller input index.
   std::optional<Axis> axis;
+  /// With `axis`: points on a helix about it are ordered by their unrolled angle (orderAsHelix) and the
+  /// curve is open, unless the closure is configured closed. Off for dense samples of a band.
+  bool unroll_helix = true;
 };
 
 /// \brief A gap between two targets: its length and the points on each side.
