@@ -132,7 +132,7 @@ spacecurve_module(curves
   SOURCES curves/src/cubic_spline3.cpp curves/src/angle_ordering.cpp curves/src/curve_sampler.cpp
           curves/src/curve_ordering.cpp curves/src/gap_evidence.cpp curves/src/spike_filter.cpp
           curves/src/morton_knn.cpp curves/src/spline_fitting.cpp curves/src/path_spline.cpp
-          curves/src/sampling_adequacy.cpp curves/src/helix_ordering.cpp
+          curves/src/sampling_adequacy.cpp curves/src/helix_ordering.cpp curves/src/tangent_noise.cpp
           curves/src/curves_instantiate.cpp
   MODULES common PRIVATE fmt::fmt PACKAGES "fmt")
 spacecurve_module(fitting

@@ -67,7 +67,8 @@ spacecurve_test(test_curves
   curves/test_noise_estimate.cpp
   curves/test_smooth_for_noise.cpp
   curves/test_sampling_adequacy.cpp
-  curves/test_helix_ordering.cpp)
+  curves/test_helix_ordering.cpp
+  curves/test_tangent_noise.cpp)
 spacecurve_test(test_poses
   poses/test_normal_source.cpp
   poses/test_loop_closing.cpp

@@ -54,8 +54,28 @@ CLI::Validator smoothingValue() {
       "auto or a length", kCheckedValue);
 }
 
-// Weak closure evidence, and the target intervals where a target is missing (worst first, at most 3 named):
-// one warning line each.
+// The worst `kNamed` of the segments `keep` selects, by `worst` (largest first), and the count beyond.
+template <class Keep, class Worst, class Name>
+std::string worstSegments(const planner::PlanReport& r, Keep keep, Worst worst, Name name,
+                          std::size_t& count) {
+  constexpr std::size_t kNamed = 3;
+  std::vector<std::size_t> listed;
+  for (std::size_t i = 0; i < r.adequacy.segments.size(); ++i)
+    if (keep(r.adequacy.segments[i])) listed.push_back(i);
+  std::stable_sort(listed.begin(), listed.end(), [&](std::size_t a, std::size_t b) {
+    return worst(r.adequacy.segments[a]) > worst(r.adequacy.segments[b]);
+  });
+  std::string list;
+  for (std::size_t k = 0; k < listed.size() && k < kNamed; ++k)
+    list += (k == 0 ? "" : ", ") + name(listed[k]);
+  if (listed.size() > kNamed)
+    list += fmt::format(", and {} more in the report's adequacy", listed.size() - kNamed);
+  count = listed.size();
+  return list;
+}
+
+// Weak closure evidence, the target intervals where a target is missing and those whose tangent may be off
+// (worst first, at most 3 named): one warning line each.
 std::string evidenceWarnings(const planner::PlanReport& r, const Points3& targets,
                              const std::string& closed) {
   std::string out;
@@ -63,27 +83,41 @@ std::string evidenceWarnings(const planner::PlanReport& r, const Points3& target
     out += fmt::format(
         "spacecurve plan: warning: the closure evidence is weak ({}); --closed yes or no decides\n",
         r.closure.reason);
-  if (r.adequacy.flagged == 0 || targets.empty()) return out;
-  std::vector<std::size_t> flagged;
-  for (std::size_t i = 0; i < r.adequacy.segments.size(); ++i)
-    if (r.adequacy.segments[i].flagged) flagged.push_back(i);
-  std::stable_sort(flagged.begin(), flagged.end(), [&](std::size_t a, std::size_t b) {
-    return r.adequacy.segments[a].estimate > r.adequacy.segments[b].estimate;
-  });
-  std::string list;
-  for (std::size_t k = 0; k < flagged.size() && k < 3; ++k) {
-    const std::size_t i = flagged[k], j = (i + 1) % targets.size();
-    const Eigen::Vector3d mid = 0.5 * (targets[i] + targets[j]);
-    list += fmt::format(
-        "{}add a target between targets {} and {} (near {:.4g}, {:.4g}, {:.4g}; the path may be {:.3g} "
-        "off)",
-        k == 0 ? "" : ", ", i, j, mid.x(), mid.y(), mid.z(), r.adequacy.segments[i].estimate);
+  if (targets.empty()) return out;
+  const auto& segments = r.adequacy.segments;
+  std::size_t count = 0;
+  if (r.adequacy.flagged > 0) {
+    const std::string list = worstSegments(
+        r, [](const curves::SegmentAdequacy& a) { return a.flagged; },
+        [](const curves::SegmentAdequacy& a) { return a.estimate; },
+        [&](std::size_t i) {
+          const std::size_t j = (i + 1) % targets.size();
+          const Eigen::Vector3d mid = 0.5 * (targets[i] + targets[j]);
+          return fmt::format(
+              "add a target between targets {} and {} (near {:.4g}, {:.4g}, {:.4g}; the path may be {:.3g} "
+              "off)",
+              i, j, mid.x(), mid.y(), mid.z(), segments[i].estimate);
+        },
+        count);
+    out += fmt::format(
+        "spacecurve plan: warning: {} of {} target intervals may be farther than {:.3g} from the real "
+        "curve: {}\n",
+        count, segments.size(), r.adequacy.tolerance, list);
   }
-  if (flagged.size() > 3) list += fmt::format(", and {} more in the report's adequacy", flagged.size() - 3);
-  out += fmt::format(
-      "spacecurve plan: warning: {} of {} target intervals may be farther than {:.3g} from the real "
-      "curve: {}\n",
-      flagged.size(), r.adequacy.segments.size(), r.adequacy.tolerance, list);
+  if (r.adequacy.tangent_flagged > 0) {
+    const std::string list = worstSegments(
+        r, [](const curves::SegmentAdequacy& a) { return a.tangent_flagged; },
+        [](const curves::SegmentAdequacy& a) { return a.tangent_deg; },
+        [&](std::size_t i) {
+          return fmt::format("between targets {} and {} (up to {:.2g} degrees)", i, (i + 1) % targets.size(),
+                             segments[i].tangent_deg);
+        },
+        count);
+    out += fmt::format(
+        "spacecurve plan: warning: {} of {} target intervals may have the tangent more than {:.3g} degrees "
+        "off the real curve's (targets' noise {:.3g}; more targets there average it out): {}\n",
+        count, segments.size(), r.adequacy.max_tangent_error_deg, r.noise.sigma, list);
+  }
   return out;
 }
 
@@ -146,6 +180,10 @@ void addPathOptions(CLI::App* cmd, PlanOptions& o) {
          "Report target intervals where the path may be farther than this from the real curve (input "
          "units; default: the larger of 3 noise sigmas and 0.1)")
       ->check(lengthValue());
+  cmd->add_option("--max-tangent-error", o.config.max_tangent_error_deg,
+                  "Report target intervals where the tangent may be more than this off the real curve's "
+                  "(degrees, default 3; from the targets' noise and the smoothing's cut)")
+      ->check(realIn(0.01, 89.0));
   cmd->add_option("--step", o.config.sampling.step, "No two poses farther apart along the curve than this")
       ->check(lengthValue());
   cmd->add_option("--chord-tolerance", o.config.sampling.chord_tolerance,

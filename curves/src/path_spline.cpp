@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "spacecurve/common/error.h"
+#include "spacecurve/curves/tangent_noise.h"
 
 namespace spacecurve::curves {
 
@@ -40,6 +41,8 @@ PathSplineResult fitPathSpline(const Points3& targets, bool closed, double sigma
     for (std::size_t i = 0; i < smoothed.bias.size() && i < targets.size(); ++i)
       out.knot_bias[i] = smoothed.bias[i];
     out.spline = interpolateSpline(smoothed.points, interpolation);
+    out.tangent_noise = tangentNoise(out.spline, interpolation, smoothed.spans, smoothed.lambda, sigma);
+    out.tangent_bias = tangentBias(out.spline, interpolation, smoothed.bias_offsets);
     out.knots = std::move(smoothed.points);
   }
   double total = 0.0;

@@ -72,15 +72,31 @@ std::vector<double> leaveOneOutDistances(const Points3& targets, const SplineFit
 std::vector<SegmentAdequacy> segmentAdequacy(const Points3& targets, const SplineFittingConfig& spline,
                                              const AdequacyConfig& config,
                                              const std::vector<double>* knot_noise,
-                                             const std::vector<double>* knot_bias) {
+                                             const std::vector<double>* knot_bias,
+                                             const std::vector<double>* tangent_noise,
+                                             const std::vector<double>* tangent_bias) {
   if ((knot_noise && knot_noise->size() != targets.size()) ||
       (knot_bias && knot_bias->size() != targets.size()))
     throw ConfigError("adequacy: one knot noise and bias per target expected");
-  if (!(config.tolerance > 0.0) || !(config.exponent > 0.0) || !(config.guard_factor > 0.0))
-    throw ConfigError("adequacy: tolerance, exponent and guard factor must be > 0");
+  if (!(config.tolerance > 0.0) || !(config.exponent > 0.0) || !(config.guard_factor > 0.0) ||
+      !(config.max_tangent_deg > 0.0) || !(config.tangent_factor > 0.0))
+    throw ConfigError("adequacy: tolerance, exponent, guard, tangent limit and factor must be > 0");
   const std::size_t n = targets.size();
   const std::size_t segments = spline.closed ? n : (n > 0 ? n - 1 : 0);
+  const auto given = [&](const std::vector<double>* v) { return v && !v->empty(); };
+  if ((given(tangent_noise) && tangent_noise->size() != segments) ||
+      (given(tangent_bias) && tangent_bias->size() != segments))
+    throw ConfigError("adequacy: one tangent noise and bias per segment expected");
   std::vector<SegmentAdequacy> out(segments);
+  if (given(tangent_noise))
+    for (std::size_t j = 0; j < segments; ++j) {
+      out[j].tangent_noise = (*tangent_noise)[j];
+      out[j].tangent_bias = given(tangent_bias) ? (*tangent_bias)[j] : 0.0;
+      const double turn =
+          config.tangent_factor * out[j].tangent_noise + config.bias_factor * out[j].tangent_bias;
+      out[j].tangent_deg = std::atan(turn) * 180.0 / M_PI;
+      out[j].tangent_flagged = out[j].tangent_deg > config.max_tangent_deg;
+    }
   if (n < 3) return out;
   const std::vector<double> loo = leaveOneOutDistances(targets, spline, config.window);
   const auto gap = [&](std::size_t j) { return (targets[(j + 1) % n] - targets[j]).norm(); };  // segment j

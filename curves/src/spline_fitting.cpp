@@ -401,19 +401,8 @@ std::vector<double> noiseGain(const std::vector<double>& h, double lambda, bool 
   std::vector<double> gain(n, 0.0);
   if (n > kMaxNoiseGainTargets) return gain;
   parallelFor(n, threadsForItems(n * n / 16), [&](std::size_t i) {
-    Points3 impulse(n, Eigen::Vector3d::Zero());
-    impulse[i].x() = 1.0;
-    Points3 column;
-    if (closed) {
-      column = smoothClosedFor(impulse, h, lambda).values;
-    } else {
-      OpenReinsch solver(impulse, h);
-      solver.deviation(lambda, lambda);
-      solver.keep(lambda);
-      column = solver.kept().values;
-    }
     double sum = 0.0;
-    for (const auto& c : column) sum += c.x() * c.x();
+    for (const auto& c : smoothedImpulse(h, lambda, closed, i)) sum += c.x() * c.x();
     gain[i] = std::sqrt(sum);
   });
   return gain;
@@ -423,25 +412,67 @@ std::vector<double> noiseGain(const std::vector<double>& h, double lambda, bool 
 // again with the same weight, H (y - f) = H (I - H) y, in which their noise mostly averages out and the
 // bend's share stays. The noise left (standard deviation at most sigma / 4 per coordinate: the eigenvalues
 // of H (I - H) are mu (1 - mu) <= 1/4) is kept in: the estimate errs on the safe side.
-std::vector<double> smoothingBias(const Points3& y, const Points3& f, const std::vector<double>& h,
-                                  double lambda, bool closed) {
+Points3 smoothingBias(const Points3& y, const Points3& f, const std::vector<double>& h, double lambda,
+                      bool closed) {
   Points3 residual(y.size());
   for (std::size_t i = 0; i < y.size(); ++i) residual[i] = y[i] - f[i];
-  Points3 smoothed;
+  if (closed) return smoothClosedFor(residual, h, lambda).values;
+  OpenReinsch solver(residual, h);
+  solver.deviation(lambda, lambda);
+  solver.keep(lambda);
+  return solver.kept().values;
+}
+
+// The C2 cubic through `points` with knots `knots` and spans h_i = knots[i + 1] - knots[i] (given, so that
+// interpolateSpline's knots stay the sums of its chords' powers bit for bit).
+curves::CubicSpline3 interpolateWithSpans(const Points3& points, std::vector<double> knots,
+                                          const std::vector<double>& h, const SplineFittingConfig& config) {
+  const std::size_t n = points.size();
+  const bool closed = config.closed;
+  const std::size_t segments = h.size();
+  const auto next = [&](std::size_t i) { return (i + 1) % n; };
+  Vectors slope(segments);  // Delta_i = (p_{i+1} - p_i) / h_i
+  for (std::size_t i = 0; i < segments; ++i) slope[i] = (points[next(i)] - points[i]) / h[i];
+
+  // Second derivatives M at the knots: h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1}
+  //                                      = 6 (Delta_i - Delta_{i-1}).
+  Vectors second(n, Eigen::Vector3d::Zero());
   if (closed) {
-    smoothed = smoothClosedFor(residual, h, lambda).values;
-  } else {
-    OpenReinsch solver(residual, h);
-    solver.deviation(lambda, lambda);
-    solver.keep(lambda);
-    smoothed = solver.kept().values;
+    std::vector<double> sub(n), diag(n), super(n);
+    Vectors rhs(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t prev = (i + n - 1) % n;
+      sub[i] = h[prev];
+      diag[i] = 2.0 * (h[prev] + h[i]);
+      super[i] = h[i];
+      rhs[i] = 6.0 * (slope[i] - slope[prev]);
+    }
+    second = solveCyclic(sub, diag, super, rhs);
+  } else if (n > 2 && config.end_condition == EndCondition::kNotAKnot) {
+    second = notAKnotSecondDerivatives(h, slope);
+  } else if (n > 2) {
+    const std::size_t m = n - 2;  // interior knots; natural ends M_0 = M_{n-1} = 0
+    const InteriorSystem sys = interiorSystem(h, slope);
+    const Vectors interior = solveTridiagonal(sys.sub, sys.diag, sys.super, sys.rhs);
+    for (std::size_t k = 0; k < m; ++k) second[k + 1] = interior[k];
   }
-  std::vector<double> bias(y.size());
-  for (std::size_t i = 0; i < y.size(); ++i) bias[i] = smoothed[i].norm();
-  return bias;
+  return fromSecondDerivatives(points, std::move(knots), second, closed);
 }
 
 }  // namespace
+
+Points3 smoothedImpulse(const std::vector<double>& spans, double lambda, bool closed, std::size_t i) {
+  const std::size_t n = closed ? spans.size() : spans.size() + 1;
+  if (i >= n) throw ConfigError("smoothedImpulse: target " + std::to_string(i) + " of " + std::to_string(n));
+  Points3 impulse(n, Eigen::Vector3d::Zero());
+  impulse[i].x() = 1.0;
+  if (!(lambda > 0.0)) return impulse;
+  if (closed) return smoothClosedFor(impulse, spans, lambda).values;
+  OpenReinsch solver(impulse, spans);
+  solver.deviation(lambda, lambda);
+  solver.keep(lambda);
+  return solver.kept().values;
+}
 
 curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance,
                                      const std::vector<double>* parameter, bool closed) {
@@ -512,8 +543,10 @@ SmoothedTargets smoothForNoise(const Points3& points, double sigma, bool closed,
   if (!best) return out;
   out.points = std::move(best->values);
   out.lambda = best->lambda;
+  out.spans = h;
   out.noise_gain = noiseGain(h, best->lambda, closed);
-  out.bias = smoothingBias(points, out.points, h, best->lambda, closed);
+  out.bias_offsets = smoothingBias(points, out.points, h, best->lambda, closed);
+  for (const Eigen::Vector3d& b : out.bias_offsets) out.bias.push_back(b.norm());
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double d = (out.points[i] - points[i]).norm();
@@ -567,44 +600,31 @@ curves::CubicSpline3 interpolateSpline(const Points3& points, const SplineFittin
     throw DataError("a " + std::string(closed ? "closed" : "open") + " spline needs at least " +
                     (closed ? "3" : "2") + " points, got " + std::to_string(n));
   const std::size_t segments = closed ? n : n - 1;
-  const auto next = [&](std::size_t i) { return (i + 1) % n; };
-
   std::vector<double> knots(segments + 1, 0.0), h(segments);
   for (std::size_t i = 0; i < segments; ++i) {
-    const double chord = (points[next(i)] - points[i]).norm();
+    const double chord = (points[(i + 1) % n] - points[i]).norm();
     if (!(chord > 0.0))
-      throw DataError("targets " + std::to_string(i) + " and " + std::to_string(next(i)) +
+      throw DataError("targets " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
                       " of the ordered curve coincide; a spline cannot pass through both");
     h[i] = std::pow(chord, exponentOf(config.parameterization));
     knots[i + 1] = knots[i] + h[i];
   }
-  Vectors slope(segments);  // Delta_i = (p_{i+1} - p_i) / h_i
-  for (std::size_t i = 0; i < segments; ++i) slope[i] = (points[next(i)] - points[i]) / h[i];
+  return interpolateWithSpans(points, std::move(knots), h, config);
+}
 
-  // Second derivatives M at the knots: h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1}
-  //                                      = 6 (Delta_i - Delta_{i-1}).
-  Vectors second(n, Eigen::Vector3d::Zero());
-  if (closed) {
-    std::vector<double> sub(n), diag(n), super(n);
-    Vectors rhs(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t prev = (i + n - 1) % n;
-      sub[i] = h[prev];
-      diag[i] = 2.0 * (h[prev] + h[i]);
-      super[i] = h[i];
-      rhs[i] = 6.0 * (slope[i] - slope[prev]);
-    }
-    second = solveCyclic(sub, diag, super, rhs);
-  } else if (n > 2 && config.end_condition == EndCondition::kNotAKnot) {
-    second = notAKnotSecondDerivatives(h, slope);
-  } else if (n > 2) {
-    const std::size_t m = n - 2;  // interior knots; natural ends M_0 = M_{n-1} = 0
-    const InteriorSystem sys = interiorSystem(h, slope);
-    const Vectors interior = solveTridiagonal(sys.sub, sys.diag, sys.super, sys.rhs);
-    for (std::size_t k = 0; k < m; ++k) second[k + 1] = interior[k];
+curves::CubicSpline3 interpolateSplineAt(const Points3& points, std::vector<double> knots,
+                                         const SplineFittingConfig& config) {
+  const std::size_t n = points.size();
+  const std::size_t segments = config.closed ? n : n - 1;
+  if (n < (config.closed ? 3u : 2u) || knots.size() != segments + 1)
+    throw ConfigError("interpolateSplineAt: " + std::to_string(n) + " points need " +
+                      std::to_string(segments + 1) + " knots, got " + std::to_string(knots.size()));
+  std::vector<double> h(segments);
+  for (std::size_t i = 0; i < segments; ++i) {
+    h[i] = knots[i + 1] - knots[i];
+    if (!(h[i] > 0.0)) throw ConfigError("interpolateSplineAt: the knots must increase");
   }
-
-  return fromSecondDerivatives(points, std::move(knots), second, closed);
+  return interpolateWithSpans(points, std::move(knots), h, config);
 }
 
 curves::CubicSpline3 fitSpline(const Points3& points, bool closed,

@@ -111,11 +111,23 @@ nlohmann::ordered_json adequacyJson(const PlanReport& r) {
   double worst = 0.0;
   for (const auto& a : r.adequacy.segments) worst = std::max(worst, a.estimate);
   j["max_estimate"] = worst;
+  j["tangent_method"] =
+      "the targets' noise carried through the smoothing and the spline to the tangent (3 standard "
+      "deviations), plus 1.5 times the turn by the smoothing's estimated cut";
+  j["max_tangent_error_deg"] = r.adequacy.max_tangent_error_deg;
+  j["tangent_flagged"] = r.adequacy.tangent_flagged;
+  double worst_tangent = 0.0;
+  for (const auto& a : r.adequacy.segments) worst_tangent = std::max(worst_tangent, a.tangent_deg);
+  j["max_tangent_estimate_deg"] = worst_tangent;
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < r.adequacy.segments.size() && i < kMaxListedOutliers; ++i)
+  for (std::size_t i = 0; i < r.adequacy.segments.size() && i < kMaxListedOutliers; ++i) {
+    const curves::SegmentAdequacy& a = r.adequacy.segments[i];
     list.push_back({{"segment", i},
-                    {"estimate", r.adequacy.segments[i].estimate},
-                    {"flagged", r.adequacy.segments[i].flagged}});
+                    {"estimate", a.estimate},
+                    {"flagged", a.flagged},
+                    {"tangent_deg", a.tangent_deg},
+                    {"tangent_flagged", a.tangent_flagged}});
+  }
   if (r.adequacy.segments.size() > kMaxListedOutliers) j["listed"] = kMaxListedOutliers;
   j["segments"] = list;
   return j;

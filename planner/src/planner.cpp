@@ -52,6 +52,8 @@ void PlannerConfig::validate() const {
     throw ConfigError("max_gap must be finite and >= 0 (0: from the evidence)");
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
     throw ConfigError("tolerance must be finite and >= 0 (0: automatic)");
+  if (!(max_tangent_error_deg > 0.0 && max_tangent_error_deg < 90.0))
+    throw ConfigError("max_tangent_error_deg", "must be in (0, 90) degrees");
   if (!(max_angle_deg >= 0.0 && max_angle_deg < 180.0))
     throw ConfigError("max angle must be in [0, 180) degrees");
   if (normalKind() == NormalKind::kSurface && !surface)

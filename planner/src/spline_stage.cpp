@@ -20,10 +20,15 @@ curves::PathSplineResult fitSpline(const OrderStageResult& order, double noise_s
   curves::AdequacyConfig adequacy;
   adequacy.tolerance = config.tolerance > 0.0 ? config.tolerance : std::max(3.0 * noise_sigma, 0.1);
   report.adequacy.tolerance = adequacy.tolerance;
-  report.adequacy.segments =
-      curves::segmentAdequacy(path.knots, {spline.parameterization, order.closed, spline.end_condition},
-                              adequacy, &path.knot_noise, &path.knot_bias);
-  for (const auto& a : report.adequacy.segments) report.adequacy.flagged += a.flagged ? 1 : 0;
+  adequacy.max_tangent_deg = config.max_tangent_error_deg;
+  report.adequacy.max_tangent_error_deg = adequacy.max_tangent_deg;
+  report.adequacy.segments = curves::segmentAdequacy(
+      path.knots, {spline.parameterization, order.closed, spline.end_condition}, adequacy, &path.knot_noise,
+      &path.knot_bias, &path.tangent_noise, &path.tangent_bias);
+  for (const auto& a : report.adequacy.segments) {
+    report.adequacy.flagged += a.flagged ? 1 : 0;
+    report.adequacy.tangent_flagged += a.tangent_flagged ? 1 : 0;
+  }
   report.arc_length = path.spline.length();
   return path;
 }

@@ -46,6 +46,7 @@ SplineStageConfig splineStageConfig(const PlannerConfig& config) {
   out.spline.end_condition = config.endCondition();
   out.spline.smoothing = config.smoothingValue();
   out.tolerance = config.tolerance;
+  out.max_tangent_error_deg = config.max_tangent_error_deg;
   return out;
 }
 

@@ -237,7 +237,9 @@ TEST(LayoutStudy, QuickStudyMeetsTheAdequacyGoalsAndHoldsTheMeasuredLevel) {
   // Success: the 2,000-layout study's 99.6 % (seeds 1-2000) holds seeds 1-150 at 100 %; the floor leaves
   // room for 2 of 150 (1 of the sanitizer tree's 20), not for a family's worth.
   EXPECT_GE(all.successShare(), all.layouts >= 100 ? 0.985 : 0.95);
-  EXPECT_GE(all.adequacy.adequateTangentShare(), 0.97);
+  // Tangent: 99.89 % of the adequate segments on seeds 1-2000 (99.95 % of the successful layouts') since the
+  // adequacy estimates the tangent too; 99.1 % before.
+  EXPECT_GE(all.adequacy.adequateTangentShare(), all.layouts >= 100 ? 0.998 : 0.995);
 }
 
 }  // namespace

@@ -39,13 +39,18 @@ void writePoses(const std::string& path, const planner::PlanResult& plan, const 
 
 void writeSegments(const std::string& path, const LayoutEvaluation& e, const planner::PlanResult& plan) {
   std::ofstream out = open(path);
-  out << "segment,s0,s1,max_distance,max_tangent_deg,exceeds_tolerance,estimate,flagged\n";
+  out << "segment,s0,s1,max_distance,max_tangent_deg,exceeds_tolerance,estimate,flagged,tangent_estimate_deg,"
+         "tangent_flagged,tangent_noise,tangent_bias\n";
   const auto& adequacy = plan.report.adequacy.segments;
   for (const SegmentMeasure& m : e.segments) {
     const bool known = m.segment < adequacy.size();
     out << m.segment << ',' << m.s0 << ',' << m.s1 << ',' << m.max_distance << ',' << m.max_tangent_deg << ','
         << (m.max_distance > e.tolerance ? 1 : 0) << ',' << (known ? adequacy[m.segment].estimate : 0.0)
-        << ',' << (known && adequacy[m.segment].flagged ? 1 : 0) << '\n';
+        << ',' << (known && adequacy[m.segment].flagged ? 1 : 0) << ','
+        << (known ? adequacy[m.segment].tangent_deg : 0.0) << ','
+        << (known && adequacy[m.segment].tangent_flagged ? 1 : 0) << ','
+        << (known ? adequacy[m.segment].tangent_noise : 0.0) << ','
+        << (known ? adequacy[m.segment].tangent_bias : 0.0) << '\n';
   }
 }
 

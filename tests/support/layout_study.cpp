@@ -145,7 +145,7 @@ AdequacyCounts scoreAdequacy(const std::vector<SegmentMeasure>& measured,
 std::vector<SegmentAdequacy> reportedAdequacy(const planner::PlanReport& report) {
   std::vector<SegmentAdequacy> out;
   for (std::size_t i = 0; i < report.adequacy.segments.size(); ++i)
-    out.push_back({i, report.adequacy.segments[i].estimate, report.adequacy.segments[i].flagged});
+    out.push_back({i, report.adequacy.segments[i].estimate, !report.adequacy.segments[i].adequate()});
   return out;
 }
 

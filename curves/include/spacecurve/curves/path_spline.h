@@ -38,6 +38,12 @@ struct PathSplineResult {
   /// gain; sigma where the targets are interpolated).
   std::vector<double> knot_noise;
   std::vector<double> knot_bias;  ///< per knot, the smoothing's estimated offset from the curve (0: none)
+  /// Per segment, the largest standard deviation (radians) of the path's tangent that the targets' noise
+  /// leaves (tangentNoise); empty when not known (sigma 0, a smoothing distance E, over 4000 targets).
+  std::vector<double> tangent_noise;
+  /// Per segment, the largest turn (radians) of the path's tangent by the smoothing's estimated offsets
+  /// (tangentBias); empty when not smoothed for the noise.
+  std::vector<double> tangent_bias;
 };
 
 /// \brief The spline stage: `targets` in travel order, `closed` or open, `sigma` the targets' noise per

@@ -28,12 +28,28 @@ struct AdequacyConfig {
   /// estimate: about the 97th percentile of its size across the curve (2 degrees of freedom).
   double noise_factor = 2.65;
   double bias_factor = 1.5;  ///< multiplies the knots' estimated systematic offset
+  /// A segment whose tangent estimate exceeds this (degrees) is flagged for its tangent; must be > 0.
+  double max_tangent_deg = 3.0;
+  /// The tangent's noise (tangentNoise) counts this many of its standard deviations towards the tangent
+  /// estimate: 2.65, the 97th percentile of its turn (2 degrees of freedom across the path, as
+  /// noise_factor), times 1.13: the smoothing's weight, chosen from the same noisy targets, adds 7-18 % to
+  /// the noise tangentNoise carries through for a fixed weight (median over the segments, Monte Carlo on
+  /// circles of 30-150 targets at random spacing, sigma 0.02-0.2; tests/curves/test_tangent_noise.cpp).
+  double tangent_factor = 3.0;
 };
 
 /// \brief The estimate for one segment, from target `segment` to the next.
 struct SegmentAdequacy {
   double estimate = 0.0;  ///< estimated largest distance of the path from the real curve
   bool flagged = false;   ///< estimate above the tolerance: a target is missing there
+  /// Estimated largest turn of the path's tangent from the real curve's by the targets' noise (degrees;
+  /// 0: not estimated).
+  double tangent_deg = 0.0;
+  double tangent_noise = 0.0;  ///< its parts: the tangent's noise (standard deviation, radians; tangentNoise)
+  double tangent_bias = 0.0;   ///< and the turn by the smoothing's cut (radians; tangentBias)
+  bool tangent_flagged = false;  ///< tangent_deg above AdequacyConfig::max_tangent_deg
+  /// Neither flag: the path there is within the tolerance and its tangent within max_tangent_deg.
+  bool adequate() const { return !flagged && !tangent_flagged; }
 };
 
 /// \brief Leave-one-out distances: for each target, the distance from it to the spline through its
@@ -50,9 +66,14 @@ std::vector<double> leaveOneOutDistances(const Points3& targets, const SplineFit
 /// `knot_noise` (optional, one per target): the standard deviation of the noise left in each knot; the
 /// estimate is then sqrt(e^2 + (noise_factor * max(noise at its two knots))^2).
 /// `knot_bias` (optional): the knots' estimated systematic offsets, added as the larger of the two.
+/// `tangent_noise` (optional, one per segment, radians; tangentNoise): the tangent estimate is
+/// atan(tangent_factor * it + bias_factor * `tangent_bias`) (tangentBias, optional, radians), flagged above
+/// max_tangent_deg.
 std::vector<SegmentAdequacy> segmentAdequacy(const Points3& targets, const SplineFittingConfig& spline,
                                              const AdequacyConfig& config = {},
                                              const std::vector<double>* knot_noise = nullptr,
-                                             const std::vector<double>* knot_bias = nullptr);
+                                             const std::vector<double>* knot_bias = nullptr,
+                                             const std::vector<double>* tangent_noise = nullptr,
+                                             const std::vector<double>* tangent_bias = nullptr);
 
 }  // namespace spacecurve::curves

@@ -56,6 +56,14 @@ std::vector<double> knotParameter(const Points3& points, Parameterization p, boo
 /// \throws DataError for too few points or two consecutive points at the same place.
 curves::CubicSpline3 interpolateSpline(const Points3& points, const SplineFittingConfig& config = {});
 
+/// \brief The same C2 cubic spline through `points` with the knots given: `knots` holds one parameter per
+/// point, and for a closed spline the closing knot last (knotParameter's layout), strictly increasing.
+/// \details The spline is linear in `points` for fixed knots: interpolating noise (or a unit impulse) at the
+/// knots of a path tells how that noise moves the path (tangentNoise).
+/// \throws ConfigError for too few points, a wrong number of knots or knots that do not increase.
+curves::CubicSpline3 interpolateSplineAt(const Points3& points, std::vector<double> knots,
+                                         const SplineFittingConfig& config = {});
+
 /// \brief A cubic smoothing spline (Reinsch 1967) through dense noisy samples in order: the smoothest
 /// natural cubic (least integral of |p''|^2) whose values stay within `tolerance` of every sample.
 /// \details Minimises sum |y_i - f(t_i)|^2 + lambda * integral |f''|^2 for the largest lambda that keeps
@@ -81,7 +89,21 @@ struct SmoothedTargets {
   /// Per target, the estimated systematic offset of the smoothed target from the curve (the residuals
   /// smoothed again: where the smoothing cuts a bend); empty when not smoothed.
   std::vector<double> bias;
+  /// The same offsets as vectors (y - f smoothed again; `bias` holds their lengths): the direction of the
+  /// cut, whose change along the path turns its tangent (tangentBias).
+  Points3 bias_offsets;
+  /// The chord spans of the smoother's parameter (one per target interval; empty when not smoothed): with
+  /// `lambda`, smoothedImpulse gives the smoother's columns.
+  std::vector<double> spans;
 };
+
+/// \brief Column `i` of the smoother of smoothForNoise, f = H y: the targets' smoothed unit impulse at
+/// target `i` (in x; y and z zero), for the chord `spans` (one per target interval, around the loop when
+/// `closed`) and the weight `lambda` (SmoothedTargets::spans and lambda). H is symmetric, so the noise of
+/// f_k is sum_i H_ki e_i, and a linear map of the smoothed targets sees the noise of target i through its
+/// image of this column. `lambda` = 0: the impulse itself (interpolation).
+/// \throws ConfigError for `i` out of range.
+Points3 smoothedImpulse(const std::vector<double>& spans, double lambda, bool closed, std::size_t i);
 
 /// \brief The targets smoothed for isotropic noise of standard deviation `sigma` per coordinate.
 /// \details Reinsch's choice of the weight (1967): the largest lambda whose residual stays within the noise,

@@ -129,8 +129,9 @@ void removeSpikes(OrderStageResult& order, PlanReport& report);
 
 /// \brief The spline's settings (the method's defaults resolved) and the adequacy tolerance.
 struct SplineStageConfig {
-  curves::PathSplineConfig spline;  ///< parameterization, end condition, smoothing
-  double tolerance = 0.0;           ///< adequacy; 0: the larger of 3 noise sigmas and 0.1
+  curves::PathSplineConfig spline;     ///< parameterization, end condition, smoothing
+  double tolerance = 0.0;              ///< adequacy; 0: the larger of 3 noise sigmas and 0.1
+  double max_tangent_error_deg = 3.0;  ///< adequacy of the tangent (degrees)
 };
 
 /// Section 3.1: the cubic spline through the ordered targets (smoothed for `noise_sigma` when configured);

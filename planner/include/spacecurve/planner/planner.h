@@ -93,6 +93,9 @@ struct PlannerConfig {
   /// A segment whose estimated distance from the real curve exceeds this is reported (input units);
   /// 0: the larger of 3 noise sigmas and 0.1.
   double tolerance = 0.0;
+  /// A segment whose tangent the targets' noise and the smoothing's cut may turn farther than this from
+  /// the real curve's is reported (degrees, > 0 and < 90).
+  double max_tangent_error_deg = 3.0;
   curves::SamplingConfig sampling;              ///< subdivisions (the paper's 10), step, chord tolerance
   double max_angle_deg = 0.0;                   ///< > 0: consecutive frames turn by at most this (degrees)
   std::optional<poses::TangentMethod> tangent;  ///< default: forward difference for kPaper, analytic else
@@ -222,6 +225,8 @@ struct NoiseReport {
 struct AdequacyReport {
   double tolerance = 0.0;                         ///< PlannerConfig::tolerance in force (input units)
   std::size_t flagged = 0;                        ///< estimates above the tolerance
+  double max_tangent_error_deg = 0.0;             ///< PlannerConfig::max_tangent_error_deg in force
+  std::size_t tangent_flagged = 0;                ///< tangent estimates above it
   std::vector<curves::SegmentAdequacy> segments;  ///< one per target interval
 };
 
