@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/cli_run.h"
 
 namespace spacecurve::test {
@@ -25,6 +27,38 @@ TEST_F(Cli, PlansTheSampleAndSaysWhereTheOutputsWent) {
   const CliRun to_stdout = runCli(dir_, "plan '" + sample + "' --method paper");
   ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
   EXPECT_EQ(to_stdout.out, csv);
+}
+
+// Table 1's noise (0.138 from the cylinder) over targets about 6 apart may turn the tangent by 4-8.5 degrees:
+// the warning names the worst intervals and the report holds each one's estimate; a wider limit names fewer,
+// 89 degrees none, and the poses do not change.
+TEST_F(Cli, TheTangentWarningAndTheReportAgreeAndFollowTheLimit) {
+  const std::string sample = std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv";
+  std::size_t previous = 0;
+  std::string poses;
+  for (const double limit : {89.0, 6.0, 3.0}) {
+    const std::string name = "r" + std::to_string(static_cast<int>(limit)) + ".json";
+    const CliRun run = runCli(dir_, "plan '" + sample + "' -o poses.csv --report " + name +
+                                        " --max-tangent-error " + std::to_string(limit));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const nlohmann::json adequacy = nlohmann::json::parse(readFile(dir_ / name)).at("adequacy");
+    EXPECT_EQ(adequacy.at("max_tangent_error_deg").get<double>(), limit);
+    std::size_t above = 0;
+    for (const auto& segment : adequacy.at("segments")) {
+      const double deg = segment.at("tangent_deg").get<double>();
+      EXPECT_GT(deg, 0.0);
+      EXPECT_EQ(segment.at("tangent_flagged").get<bool>(), deg > limit);
+      above += deg > limit ? 1 : 0;
+    }
+    EXPECT_EQ(adequacy.at("tangent_flagged").get<std::size_t>(), above);
+    EXPECT_GE(above, previous);
+    previous = above;
+    const std::string line = std::to_string(above) + " of 52 target intervals may have the tangent more than";
+    EXPECT_EQ(run.err.find(line) != std::string::npos, above > 0) << run.err;
+    if (poses.empty()) poses = readFile(dir_ / "poses.csv");
+    EXPECT_EQ(readFile(dir_ / "poses.csv"), poses);
+  }
+  EXPECT_GT(previous, 0u);
 }
 
 std::vector<std::vector<std::string>> csvRows(const std::string& text) {

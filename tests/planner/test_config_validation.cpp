@@ -30,6 +30,7 @@ TEST(PlannerConfigValidation, NonFiniteAndNegativeParametersAreRefused) {
       {"max_closing_gap", [](PlannerConfig& c, double v) { c.max_closing_gap = v; }},
       {"max_gap", [](PlannerConfig& c, double v) { c.max_gap = v; }},
       {"tolerance", [](PlannerConfig& c, double v) { c.tolerance = v; }},
+      {"max_tangent_error_deg", [](PlannerConfig& c, double v) { c.max_tangent_error_deg = v; }},
       {"sharp_turns.max_frame_turn_deg",
        [](PlannerConfig& c, double v) { c.sharp_turns.max_frame_turn_deg = v; }},
       {"sharp_turns.min_radius_ratio",
@@ -43,6 +44,11 @@ TEST(PlannerConfigValidation, NonFiniteAndNegativeParametersAreRefused) {
       set(config, bad);
       EXPECT_THROW(config.validate(), ConfigError);
     }
+  for (const double bad : {0.0, 90.0, 120.0}) {  // a tangent limit is an angle in (0, 90)
+    PlannerConfig config;
+    config.max_tangent_error_deg = bad;
+    EXPECT_THROW(config.validate(), ConfigError) << bad;
+  }
 }
 
 }  // namespace
