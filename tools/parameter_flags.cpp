@@ -10,6 +10,7 @@ namespace {
 const std::map<std::string, std::string>& renamed() {
   static const std::map<std::string, std::string> kRenamed = {
       {"max_angle_deg", "--max-angle"},
+      {"max_tangent_error_deg", "--max-tangent-error"},
       {"max_distance", "--max-surface-distance"},
       {"surface", "--surface-cloud"},
       {"pcd", "--pcd-format"},

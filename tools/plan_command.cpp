@@ -109,14 +109,18 @@ std::string evidenceWarnings(const planner::PlanReport& r, const Points3& target
         r, [](const curves::SegmentAdequacy& a) { return a.tangent_flagged; },
         [](const curves::SegmentAdequacy& a) { return a.tangent_deg; },
         [&](std::size_t i) {
-          return fmt::format("between targets {} and {} (up to {:.2g} degrees)", i, (i + 1) % targets.size(),
+          return fmt::format("between targets {} and {} (up to {:.3g} degrees)", i, (i + 1) % targets.size(),
                              segments[i].tangent_deg);
         },
         count);
+    // Smoothed, more targets there average the noise out; interpolated, closer targets make it worse.
+    const std::string remedy = r.smoothing_lambda > 0.0
+                                   ? "more targets there average it out"
+                                   : "the path interpolates them: --smoothing auto averages it";
     out += fmt::format(
         "spacecurve plan: warning: {} of {} target intervals may have the tangent more than {:.3g} degrees "
-        "off the real curve's (targets' noise {:.3g}; more targets there average it out): {}\n",
-        count, segments.size(), r.adequacy.max_tangent_error_deg, r.noise.sigma, list);
+        "off the real curve's (targets' noise {:.3g}; {}): {}\n",
+        count, segments.size(), r.adequacy.max_tangent_error_deg, r.noise.sigma, remedy, list);
   }
   return out;
 }

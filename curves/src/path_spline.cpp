@@ -42,7 +42,10 @@ PathSplineResult fitPathSpline(const Points3& targets, bool closed, double sigma
       out.knot_bias[i] = smoothed.bias[i];
     out.spline = interpolateSpline(smoothed.points, interpolation);
     out.tangent_noise = tangentNoise(out.spline, interpolation, smoothed.spans, smoothed.lambda, sigma);
-    out.tangent_bias = tangentBias(out.spline, interpolation, smoothed.bias_offsets);
+    if (smoothed.lambda > 0.0)
+      for (double& t : out.tangent_noise) t *= kWeightChoiceNoise;
+    if (!out.tangent_noise.empty())
+      out.tangent_bias = tangentBias(out.spline, interpolation, smoothed.bias_offsets);
     out.knots = std::move(smoothed.points);
   }
   double total = 0.0;

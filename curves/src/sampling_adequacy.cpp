@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/common/parallel.h"
@@ -34,7 +36,36 @@ double distanceToSegment(const curves::CubicSpline3& spline, std::size_t segment
   return std::sqrt(std::min(best_d, f(0.5 * (lo + hi))));
 }
 
+// The tangent estimate of each segment: atan(tangent_factor * noise + tangent_bias_factor * cut).
+void estimateTangents(const AdequacyConfig& config, const std::vector<double>* noise,
+                      const std::vector<double>* bias, std::vector<SegmentAdequacy>& out) {
+  const auto given = [](const std::vector<double>* v) { return v && !v->empty(); };
+  if ((given(noise) && noise->size() != out.size()) || (given(bias) && bias->size() != out.size()))
+    throw ConfigError("adequacy: " + std::to_string(out.size()) +
+                      " tangent noises and biases expected, one per segment");
+  if (!given(noise)) return;  // not estimated
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    out[j].tangent_noise = (*noise)[j];
+    out[j].tangent_bias = given(bias) ? (*bias)[j] : 0.0;
+    const double turn =
+        config.tangent_factor * out[j].tangent_noise + config.tangent_bias_factor * out[j].tangent_bias;
+    out[j].tangent_deg = std::atan(turn) * 180.0 / M_PI;
+    out[j].tangent_flagged = out[j].tangent_deg > config.max_tangent_deg;
+  }
+}
+
 }  // namespace
+
+void AdequacyConfig::validate() const {
+  const std::pair<const char*, double> positive[] = {
+      {"tolerance", tolerance},           {"exponent", exponent},
+      {"guard_factor", guard_factor},     {"max_tangent_deg", max_tangent_deg},
+      {"tangent_factor", tangent_factor}, {"tangent_bias_factor", tangent_bias_factor}};
+  for (const auto& [name, value] : positive)
+    if (!(value > 0.0) || !std::isfinite(value))
+      throw ConfigError(std::string("adequacy: ") + name + " must be finite and > 0, got " +
+                        std::to_string(value));
+}
 
 std::vector<double> leaveOneOutDistances(const Points3& targets, const SplineFittingConfig& spline,
                                          int window) {
@@ -78,25 +109,11 @@ std::vector<SegmentAdequacy> segmentAdequacy(const Points3& targets, const Splin
   if ((knot_noise && knot_noise->size() != targets.size()) ||
       (knot_bias && knot_bias->size() != targets.size()))
     throw ConfigError("adequacy: one knot noise and bias per target expected");
-  if (!(config.tolerance > 0.0) || !(config.exponent > 0.0) || !(config.guard_factor > 0.0) ||
-      !(config.max_tangent_deg > 0.0) || !(config.tangent_factor > 0.0))
-    throw ConfigError("adequacy: tolerance, exponent, guard, tangent limit and factor must be > 0");
+  config.validate();
   const std::size_t n = targets.size();
   const std::size_t segments = spline.closed ? n : (n > 0 ? n - 1 : 0);
-  const auto given = [&](const std::vector<double>* v) { return v && !v->empty(); };
-  if ((given(tangent_noise) && tangent_noise->size() != segments) ||
-      (given(tangent_bias) && tangent_bias->size() != segments))
-    throw ConfigError("adequacy: one tangent noise and bias per segment expected");
   std::vector<SegmentAdequacy> out(segments);
-  if (given(tangent_noise))
-    for (std::size_t j = 0; j < segments; ++j) {
-      out[j].tangent_noise = (*tangent_noise)[j];
-      out[j].tangent_bias = given(tangent_bias) ? (*tangent_bias)[j] : 0.0;
-      const double turn =
-          config.tangent_factor * out[j].tangent_noise + config.bias_factor * out[j].tangent_bias;
-      out[j].tangent_deg = std::atan(turn) * 180.0 / M_PI;
-      out[j].tangent_flagged = out[j].tangent_deg > config.max_tangent_deg;
-    }
+  estimateTangents(config, tangent_noise, tangent_bias, out);
   if (n < 3) return out;
   const std::vector<double> loo = leaveOneOutDistances(targets, spline, config.window);
   const auto gap = [&](std::size_t j) { return (targets[(j + 1) % n] - targets[j]).norm(); };  // segment j

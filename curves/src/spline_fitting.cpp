@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -280,42 +281,65 @@ class OpenReinsch {
   }
 };
 
-// The periodic version: n knots, n segments, every index cyclic; solved by sparse LDL^T.
+}  // namespace
+
+namespace detail {
+
+// The periodic version: n knots, n segments, every index cyclic; (R + lambda Q^T Q) factorised once by
+// sparse LDL^T, then applied to any values (one fit, or many columns of the smoother).
+struct ClosedSmoother {
+  ClosedSmoother(const std::vector<double>& h, double lambda_)
+      : lambda(lambda_), size(static_cast<int>(h.size())) {
+    const std::size_t n = h.size();
+    const auto at = [n](std::size_t i, std::ptrdiff_t d) {
+      return (i + n + static_cast<std::size_t>(d + static_cast<std::ptrdiff_t>(n))) % n;
+    };
+    std::vector<Eigen::Triplet<double>> q_entries, r_entries;
+    for (std::size_t j = 0; j < n; ++j) {  // column j of Q: rows j-1, j, j+1
+      const double hp = h[at(j, -1)], hj = h[j];
+      q_entries.emplace_back(static_cast<int>(at(j, -1)), static_cast<int>(j), 1.0 / hp);
+      q_entries.emplace_back(static_cast<int>(j), static_cast<int>(j), -1.0 / hp - 1.0 / hj);
+      q_entries.emplace_back(static_cast<int>(at(j, 1)), static_cast<int>(j), 1.0 / hj);
+      r_entries.emplace_back(static_cast<int>(j), static_cast<int>(j), (hp + hj) / 3.0);
+      r_entries.emplace_back(static_cast<int>(j), static_cast<int>(at(j, 1)), hj / 6.0);
+      r_entries.emplace_back(static_cast<int>(at(j, 1)), static_cast<int>(j), hj / 6.0);
+    }
+    q.resize(size, size);
+    Eigen::SparseMatrix<double> r(size, size);
+    q.setFromTriplets(q_entries.begin(), q_entries.end());
+    r.setFromTriplets(r_entries.begin(), r_entries.end());
+    solver.compute(r + lambda * Eigen::SparseMatrix<double>(q.transpose() * q));
+  }
+
+  Smoothed apply(const Points3& y) const {
+    Eigen::MatrixX3d values(size, 3);
+    for (int i = 0; i < size; ++i) values.row(i) = y[static_cast<std::size_t>(i)].transpose();
+    const Eigen::MatrixX3d gamma = solver.solve(Eigen::MatrixX3d(q.transpose() * values));
+    const Eigen::MatrixX3d f = values - lambda * (q * gamma);
+    Smoothed out;
+    double total = 0.0;
+    for (int i = 0; i < size; ++i) {
+      out.values.push_back(f.row(i).transpose());
+      out.second.push_back(gamma.row(i).transpose());
+      out.deviation = std::max(out.deviation, (f.row(i) - values.row(i)).norm());
+      total += (f.row(i) - values.row(i)).squaredNorm();
+    }
+    out.rms = std::sqrt(total / size);
+    return out;
+  }
+
+  double lambda;
+  int size;
+  Eigen::SparseMatrix<double> q;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+};
+
+}  // namespace detail
+
+namespace {
+
 Smoothed smoothClosedFor(const Points3& y, const std::vector<double>& h, double lambda) {
-  const std::size_t n = y.size();
-  const auto at = [n](std::size_t i, std::ptrdiff_t d) {
-    return (i + n + static_cast<std::size_t>(d + static_cast<std::ptrdiff_t>(n))) % n;
-  };
-  std::vector<Eigen::Triplet<double>> q_entries, r_entries;
-  for (std::size_t j = 0; j < n; ++j) {  // column j of Q: rows j-1, j, j+1
-    const double hp = h[at(j, -1)], hj = h[j];
-    q_entries.emplace_back(static_cast<int>(at(j, -1)), static_cast<int>(j), 1.0 / hp);
-    q_entries.emplace_back(static_cast<int>(j), static_cast<int>(j), -1.0 / hp - 1.0 / hj);
-    q_entries.emplace_back(static_cast<int>(at(j, 1)), static_cast<int>(j), 1.0 / hj);
-    r_entries.emplace_back(static_cast<int>(j), static_cast<int>(j), (hp + hj) / 3.0);
-    r_entries.emplace_back(static_cast<int>(j), static_cast<int>(at(j, 1)), hj / 6.0);
-    r_entries.emplace_back(static_cast<int>(at(j, 1)), static_cast<int>(j), hj / 6.0);
-  }
-  const int size = static_cast<int>(n);
-  Eigen::SparseMatrix<double> q(size, size), r(size, size);
-  q.setFromTriplets(q_entries.begin(), q_entries.end());
-  r.setFromTriplets(r_entries.begin(), r_entries.end());
-  const Eigen::SparseMatrix<double> a = r + lambda * Eigen::SparseMatrix<double>(q.transpose() * q);
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
-  Eigen::MatrixX3d values(size, 3);
-  for (int i = 0; i < size; ++i) values.row(i) = y[static_cast<std::size_t>(i)].transpose();
-  const Eigen::MatrixX3d gamma = solver.solve(Eigen::MatrixX3d(q.transpose() * values));
-  const Eigen::MatrixX3d f = values - lambda * (q * gamma);
-  Smoothed out;
-  double total = 0.0;
-  for (int i = 0; i < size; ++i) {
-    out.values.push_back(f.row(i).transpose());
-    out.second.push_back(gamma.row(i).transpose());
-    out.deviation = std::max(out.deviation, (f.row(i) - values.row(i)).norm());
-    total += (f.row(i) - values.row(i)).squaredNorm();
-  }
-  out.rms = std::sqrt(total / size);
-  return out;
+  return detail::ClosedSmoother(h, lambda).apply(y);
 }
 
 // The closed system as a solver for largestFeasible.
@@ -400,9 +424,10 @@ std::vector<double> noiseGain(const std::vector<double>& h, double lambda, bool 
   const std::size_t n = closed ? h.size() : h.size() + 1;
   std::vector<double> gain(n, 0.0);
   if (n > kMaxNoiseGainTargets) return gain;
+  const SmootherColumns columns(h, lambda, closed);
   parallelFor(n, threadsForItems(n * n / 16), [&](std::size_t i) {
     double sum = 0.0;
-    for (const auto& c : smoothedImpulse(h, lambda, closed, i)) sum += c.x() * c.x();
+    for (const auto& c : columns.column(i)) sum += c.x() * c.x();
     gain[i] = std::sqrt(sum);
   });
   return gain;
@@ -461,16 +486,30 @@ curves::CubicSpline3 interpolateWithSpans(const Points3& points, std::vector<dou
 
 }  // namespace
 
-Points3 smoothedImpulse(const std::vector<double>& spans, double lambda, bool closed, std::size_t i) {
-  const std::size_t n = closed ? spans.size() : spans.size() + 1;
-  if (i >= n) throw ConfigError("smoothedImpulse: target " + std::to_string(i) + " of " + std::to_string(n));
+SmootherColumns::SmootherColumns(std::vector<double> spans, double lambda, bool closed)
+    : spans_(std::move(spans)), lambda_(lambda), closed_(closed) {
+  if (!(lambda >= 0.0) || !std::isfinite(lambda))
+    throw ConfigError("smoother columns: lambda must be finite and >= 0, got " + std::to_string(lambda));
+  if (lambda > 0.0 && spans_.size() < (closed ? 4u : 2u))
+    throw ConfigError("smoother columns: a smoothing needs at least " + std::string(closed ? "4" : "3") +
+                      " targets, got " + std::to_string(targets()));
+  if (lambda > 0.0 && closed) closed_system_ = std::make_shared<const detail::ClosedSmoother>(spans_, lambda);
+}
+
+std::size_t SmootherColumns::targets() const { return closed_ ? spans_.size() : spans_.size() + 1; }
+
+Points3 SmootherColumns::column(std::size_t i) const {
+  const std::size_t n = targets();
+  if (i >= n)
+    throw ConfigError("smoother columns: target " + std::to_string(i) + " is out of range (" +
+                      std::to_string(n) + " targets)");
   Points3 impulse(n, Eigen::Vector3d::Zero());
   impulse[i].x() = 1.0;
-  if (!(lambda > 0.0)) return impulse;
-  if (closed) return smoothClosedFor(impulse, spans, lambda).values;
-  OpenReinsch solver(impulse, spans);
-  solver.deviation(lambda, lambda);
-  solver.keep(lambda);
+  if (!(lambda_ > 0.0)) return impulse;
+  if (closed_system_) return closed_system_->apply(impulse).values;
+  OpenReinsch solver(impulse, spans_);
+  solver.deviation(lambda_, lambda_);
+  solver.keep(lambda_);
   return solver.kept().values;
 }
 
@@ -616,13 +655,21 @@ curves::CubicSpline3 interpolateSplineAt(const Points3& points, std::vector<doub
                                          const SplineFittingConfig& config) {
   const std::size_t n = points.size();
   const std::size_t segments = config.closed ? n : n - 1;
-  if (n < (config.closed ? 3u : 2u) || knots.size() != segments + 1)
+  if (n < (config.closed ? 3u : 2u))
+    throw ConfigError("interpolateSplineAt: a " + std::string(config.closed ? "closed" : "open") +
+                      " spline needs at least " + (config.closed ? "3" : "2") + " points, got " +
+                      std::to_string(n));
+  if (knots.size() != segments + 1)
     throw ConfigError("interpolateSplineAt: " + std::to_string(n) + " points need " +
-                      std::to_string(segments + 1) + " knots, got " + std::to_string(knots.size()));
+                      std::to_string(segments + 1) + " knots" +
+                      (config.closed ? " (the closing one last)" : "") + ", got " +
+                      std::to_string(knots.size()));
   std::vector<double> h(segments);
   for (std::size_t i = 0; i < segments; ++i) {
     h[i] = knots[i + 1] - knots[i];
-    if (!(h[i] > 0.0)) throw ConfigError("interpolateSplineAt: the knots must increase");
+    if (!(h[i] > 0.0))
+      throw ConfigError("interpolateSplineAt: knot " + std::to_string(i + 1) + " does not follow knot " +
+                        std::to_string(i) + "; the knots must increase");
   }
   return interpolateWithSpans(points, std::move(knots), h, config);
 }

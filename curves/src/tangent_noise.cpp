@@ -37,15 +37,11 @@ std::vector<double> tangentNoise(const CubicSpline3& path, const SplineFittingCo
   SplineFittingConfig config = interpolation;
   config.closed = closed;
   const std::size_t points = segments * kPointsPerSegment;
+  const SmootherColumns columns(lambda > 0.0 ? spans : std::vector<double>(segments, 1.0), lambda, closed);
   const auto block = [&](std::size_t begin, std::size_t end, DerivativeVariance& v) {
     v.sum.assign(points, 0.0);
     for (std::size_t i = begin; i < end; ++i) {
-      Points3 column(n, Eigen::Vector3d::Zero());
-      if (lambda > 0.0)
-        column = smoothedImpulse(spans, lambda, closed, i);
-      else
-        column[i].x() = 1.0;
-      const CubicSpline3 response = interpolateSplineAt(column, path.knots(), config);
+      const CubicSpline3 response = interpolateSplineAt(columns.column(i), path.knots(), config);
       for (std::size_t j = 0; j < segments; ++j)
         for (int k = 0; k < kPointsPerSegment; ++k) {
           const double d = response.derivative(j, k / (kPointsPerSegment - 1.0)).x();

@@ -111,9 +111,8 @@ nlohmann::ordered_json adequacyJson(const PlanReport& r) {
   double worst = 0.0;
   for (const auto& a : r.adequacy.segments) worst = std::max(worst, a.estimate);
   j["max_estimate"] = worst;
-  j["tangent_method"] =
-      "the targets' noise carried through the smoothing and the spline to the tangent (3 standard "
-      "deviations), plus 1.5 times the turn by the smoothing's estimated cut";
+  j["tangent_method"] = r.adequacy.tangent_method;
+  j["tangent_estimated"] = r.adequacy.tangent_estimated;
   j["max_tangent_error_deg"] = r.adequacy.max_tangent_error_deg;
   j["tangent_flagged"] = r.adequacy.tangent_flagged;
   double worst_tangent = 0.0;

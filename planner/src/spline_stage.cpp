@@ -1,9 +1,27 @@
 // The spline stage of plan(): the path through (or near) the ordered targets and the adequacy estimate.
 #include <algorithm>
+#include <string>
 
+#include "spacecurve/common/number_format.h"
 #include "spacecurve/planner/plan_stages.h"
 
 namespace spacecurve::planner {
+namespace {
+
+// The report's adequacy.tangent_method: the factors in force, or why the tangent was not estimated.
+std::string tangentMethod(const curves::AdequacyConfig& adequacy, const curves::PathSplineResult& path) {
+  if (path.tangent_noise.empty())
+    return "not estimated (no noise sigma, a smoothing distance, or over 4000 targets)";
+  const bool weighed = path.lambda > 0.0;
+  std::string text = "the targets' noise carried through the ";
+  text += weighed ? "smoothing and the spline" : "interpolating spline";
+  text += " to the tangent (" + formatNumber(adequacy.tangent_factor) + " standard deviations";
+  if (!weighed) return text + ")";
+  return text + ", times " + formatNumber(curves::kWeightChoiceNoise) + " for the weight's choice), plus " +
+         formatNumber(adequacy.tangent_bias_factor) + " times the turn by the smoothing's estimated cut";
+}
+
+}  // namespace
 
 curves::PathSplineResult fitSpline(const OrderStageResult& order, double noise_sigma,
                                    const SplineStageConfig& config, PlanReport& report) {
@@ -22,6 +40,8 @@ curves::PathSplineResult fitSpline(const OrderStageResult& order, double noise_s
   report.adequacy.tolerance = adequacy.tolerance;
   adequacy.max_tangent_deg = config.max_tangent_error_deg;
   report.adequacy.max_tangent_error_deg = adequacy.max_tangent_deg;
+  report.adequacy.tangent_estimated = !path.tangent_noise.empty();
+  report.adequacy.tangent_method = tangentMethod(adequacy, path);
   report.adequacy.segments = curves::segmentAdequacy(
       path.knots, {spline.parameterization, order.closed, spline.end_condition}, adequacy, &path.knot_noise,
       &path.knot_bias, &path.tangent_noise, &path.tangent_bias);

@@ -102,6 +102,7 @@ TEST(ParameterFlags, BackquotedParametersBecomeTheCommandsOptions) {
   EXPECT_EQ(flagFor(*cli->plan, "speed"), "--speed");
   EXPECT_EQ(flagFor(*cli->plan, "sampling.step"), "--step");
   EXPECT_EQ(flagFor(*cli->plan, "max_angle_deg"), "--max-angle");
+  EXPECT_EQ(flagFor(*cli->plan, "max_tangent_error_deg"), "--max-tangent-error");
   EXPECT_EQ(flagFor(*cli->plan, "surface_normals.max_distance"), "--max-surface-distance");
   EXPECT_EQ(flagFor(*cli->plan, "noise_dimensions"), "");  // no option sets it
   EXPECT_EQ(flagFor(*cli->convert, "pcd"), "--pcd-format");

@@ -91,37 +91,52 @@ double median(std::vector<double> v) {
 }
 
 // The measured noise over the predicted: median within [median_low, median_high], each segment within
-// [low, high].
-void expectCalibrated(const Calibration& c, double median_low, double median_high, double low, double high) {
+// [low, high], or [low, end_high] for the first and last `end_segments` of an open curve.
+void expectCalibrated(const Calibration& c, double median_low, double median_high, double low, double high,
+                      std::size_t end_segments = 0, double end_high = 0.0) {
   std::vector<double> ratio;
   for (std::size_t j = 0; j < c.measured.size(); ++j) ratio.push_back(c.measured[j] / c.predicted[j]);
   EXPECT_GT(median(ratio), median_low);
   EXPECT_LT(median(ratio), median_high);
   for (std::size_t j = 0; j < ratio.size(); ++j) {
+    const bool end = j < end_segments || j + end_segments >= ratio.size();
     EXPECT_GT(ratio[j], low) << "segment " << j << ": measured " << c.measured[j] << ", predicted "
                              << c.predicted[j];
-    EXPECT_LT(ratio[j], high) << "segment " << j << ": measured " << c.measured[j] << ", predicted "
-                              << c.predicted[j];
+    EXPECT_LT(ratio[j], end ? end_high : high)
+        << "segment " << j << ": measured " << c.measured[j] << ", predicted " << c.predicted[j];
   }
 }
 
 TEST(TangentNoise, SmoothedTargetsAtRandomSpacingMatchMonteCarlo) {
-  // 60 targets at random angles around a circle of radius 16 (mean spacing 1.7, close pairs down to 0.34),
-  // sigma 0.14: the smoothing couples neighbours, so the tangent's noise is far from sigma sqrt(2) / h.
-  // The weight is chosen from each noisy copy, which the prediction for a fixed weight leaves out: the
-  // measured noise is 7-18 % above it (AdequacyConfig::tangent_factor's 1.13), never below.
-  const Calibration c = calibrate(randomAngles(60, 2 * M_PI, 5), true, 0.14, kAutoSmoothing, 400);
-  expectCalibrated(c, 1.0, 1.25, 0.9, 1.45);
-  std::vector<double> ratio;
-  for (std::size_t j = 0; j < c.measured.size(); ++j) ratio.push_back(c.measured[j] / c.predicted[j]);
-  EXPECT_LT(median(ratio), AdequacyConfig{}.tangent_factor / 2.65 + 0.05);
+  // Targets at random angles around a circle of radius 16 (close pairs down to a fifth of the mean
+  // spacing), smoothed for their noise: the smoothing couples neighbours, so the tangent's noise is far from
+  // sigma sqrt(2) / h. The weight is chosen from each noisy copy, which a fixed weight's prediction leaves
+  // out: the path's tangent_noise carries kWeightChoiceNoise for it. Then an open arc.
+  // Near an open curve's ends the weight's choice moves the path more: up to 1.46 times the prediction on
+  // its first and last 4 segments (the planner's tangent_factor, 2.65, covers the rest of the tail).
+  struct Case {
+    int targets;
+    double sigma, span;
+    bool closed;
+  };
+  for (const Case& k :
+       {Case{60, 0.14, 2 * M_PI, true}, Case{30, 0.14, 2 * M_PI, true}, Case{60, 0.05, 2 * M_PI, true},
+        Case{60, 0.2, 2 * M_PI, true}, Case{150, 0.02, 2 * M_PI, true}, Case{40, 0.1, 2.5, false}}) {
+    SCOPED_TRACE(std::to_string(k.targets) + " targets, sigma " + std::to_string(k.sigma) +
+                 (k.closed ? ", closed" : ", open"));
+    const Calibration c =
+        calibrate(randomAngles(k.targets, k.span, 5), k.closed, k.sigma, kAutoSmoothing, 250);
+    expectCalibrated(c, 0.9, 1.1, 0.75, 1.35, k.closed ? 0 : 4, 1.55);
+  }
 }
 
-TEST(TangentNoise, InterpolatedTargetsOfAnOpenArcMatchMonteCarlo) {
-  // Smoothing 0: the path interpolates the noisy targets (not-a-knot ends); 25 targets over 2 radians.
-  // No weight to choose: the prediction is the noise itself, up to the Monte Carlo's own spread.
-  const Calibration c = calibrate(randomAngles(25, 2.0, 9), false, 0.05, 0.0, 400);
-  expectCalibrated(c, 0.93, 1.07, 0.8, 1.25);
+TEST(TangentNoise, InterpolatedTargetsMatchMonteCarlo) {
+  // Smoothing 0: the path interpolates the noisy targets (not-a-knot ends when open); no weight to choose,
+  // so the prediction is the noise itself, up to the Monte Carlo's own spread.
+  const Calibration open = calibrate(randomAngles(25, 2.0, 9), false, 0.05, 0.0, 400);
+  expectCalibrated(open, 0.93, 1.07, 0.8, 1.25);
+  const Calibration closed = calibrate(randomAngles(40, 2 * M_PI, 4), true, 0.05, 0.0, 400);
+  expectCalibrated(closed, 0.93, 1.07, 0.8, 1.25);
 }
 
 }  // namespace
@@ -209,15 +224,17 @@ TEST(TangentBias, NoOffsetsNoEstimateAndOnePerKnot) {
 namespace spacecurve::curves {
 namespace {
 
-TEST(SmoothedImpulse, ColumnsOfASymmetricSmootherThatKeepsConstants) {
+TEST(SmootherColumns, ColumnsOfASymmetricSmootherThatKeepsConstants) {
   // Reinsch's smoother reproduces straight lines, so H 1 = 1: every row, and (H symmetric) every column,
   // sums to 1; H_ik = H_ki. Uneven spans, open and closed.
   const std::vector<double> spans{0.5, 2.0, 1.0, 3.5, 0.3, 1.2, 2.2};
   for (const bool closed : {false, true}) {
     const std::vector<double> h(spans.begin(), spans.end() - (closed ? 0 : 1));
-    const std::size_t n = closed ? h.size() : h.size() + 1;
+    const SmootherColumns smoother(h, 2.0, closed);
+    const std::size_t n = smoother.targets();
+    ASSERT_EQ(n, closed ? 7u : 7u);
     std::vector<Points3> columns;
-    for (std::size_t i = 0; i < n; ++i) columns.push_back(smoothedImpulse(h, 2.0, closed, i));
+    for (std::size_t i = 0; i < n; ++i) columns.push_back(smoother.column(i));
     for (std::size_t i = 0; i < n; ++i) {
       double sum = 0.0;
       for (std::size_t k = 0; k < n; ++k) {
@@ -228,9 +245,11 @@ TEST(SmoothedImpulse, ColumnsOfASymmetricSmootherThatKeepsConstants) {
       EXPECT_NEAR(sum, 1.0, 1e-12) << (closed ? "closed " : "open ") << i;
       EXPECT_LT(columns[i][i].x(), 1.0);  // the weight > 0 spreads the impulse
     }
-    const Points3 impulse = smoothedImpulse(h, 0.0, closed, 2);
+    const Points3 impulse = SmootherColumns(h, 0.0, closed).column(2);
     for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(impulse[k].x(), k == 2 ? 1.0 : 0.0);
-    EXPECT_THROW(smoothedImpulse(h, 2.0, closed, n), ConfigError);
+    EXPECT_THROW(smoother.column(n), ConfigError);
+    EXPECT_THROW(SmootherColumns(h, -1.0, closed), ConfigError);
+    EXPECT_THROW(SmootherColumns({1.0}, 2.0, closed), ConfigError);  // too few targets to smooth
   }
 }
 
@@ -272,7 +291,7 @@ TEST(SegmentAdequacy, FlagsATangentTheNoiseOrTheCutMayTurnPastTheLimit) {
   const double limit = std::tan(3.0 * M_PI / 180.0);
   const std::vector<double> noise{0.0, 0.99 * limit / config.tangent_factor,
                                   1.01 * limit / config.tangent_factor, 0.0, 0.0};
-  const std::vector<double> bias{0.0, 0.0, 0.0, 1.01 * limit / config.bias_factor, 0.0};
+  const std::vector<double> bias{0.0, 0.0, 0.0, 1.01 * limit / config.tangent_bias_factor, 0.0};
   const std::vector<SegmentAdequacy> a =
       segmentAdequacy(p, {Parameterization::kChordLength, false}, config, nullptr, nullptr, &noise, &bias);
   ASSERT_EQ(a.size(), 5u);

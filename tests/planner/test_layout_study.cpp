@@ -38,6 +38,13 @@ TEST(AdequacyScore, CountsAdequateExceedingAndFlaggedSegments) {
   EXPECT_DOUBLE_EQ(c.exceedingFlaggedShare(), 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(c.adequateTangentShare(), 1.0);
   EXPECT_EQ(scoreAdequacy(measured, estimates, 0.3, 1.5).adequate_tangent, 1u);
+  // A tangent flag makes a segment not adequate, but does not count as catching its distance.
+  std::vector<SegmentAdequacy> with_tangent = estimates;
+  with_tangent.push_back({1, 0.1, false, true});
+  const AdequacyCounts t = scoreAdequacy(measured, with_tangent, 0.3);
+  EXPECT_EQ(t.adequate, 1u);           // 0 only
+  EXPECT_EQ(t.adequate_tangent, 1u);   // 1.0 degrees
+  EXPECT_EQ(t.exceeding_flagged, 2u);  // still 3, 4: 1 exceeds, flagged for its tangent alone
   // Nothing flagged (today's report): every segment adequate, none of the exceeding ones caught.
   const AdequacyCounts none = scoreAdequacy(measured, {}, 0.3);
   EXPECT_EQ(none.adequate, 5u);

@@ -102,6 +102,26 @@ TEST(SeedTable1Robust, RecoversTheTiltedOffsetAxis) {
   EXPECT_GE(r.max_normal_difference_deg, r.median_normal_difference_deg);
 }
 
+// The tangent is estimated where the noise is known and the path goes through the (smoothed) targets; with
+// a smoothing distance E the path is no longer linear in them, and the report says so.
+TEST(SeedTable1Robust, TheTangentIsEstimatedOrSaidNotToBe) {
+  const io::PointSet input = io::readPoints(kSamples + "/seed_table1.tsv");
+  const PlanReport robust = plan(input).report;
+  EXPECT_TRUE(robust.adequacy.tangent_estimated);
+  EXPECT_NE(robust.adequacy.tangent_method.find("2.65"), std::string::npos);
+  for (const curves::SegmentAdequacy& a : robust.adequacy.segments) {
+    EXPECT_GT(a.tangent_noise, 0.0);
+    EXPECT_GT(a.tangent_deg, 0.0);
+  }
+  PlannerConfig config;
+  config.smoothing = 0.5;
+  const PlanReport smoothed = plan(input, config).report;
+  EXPECT_FALSE(smoothed.adequacy.tangent_estimated);
+  EXPECT_NE(smoothed.adequacy.tangent_method.find("not estimated"), std::string::npos);
+  EXPECT_EQ(smoothed.adequacy.tangent_flagged, 0u);
+  for (const curves::SegmentAdequacy& a : smoothed.adequacy.segments) EXPECT_EQ(a.tangent_deg, 0.0);
+}
+
 TEST_P(SeedTable1, RowsAtUZeroPassThroughTheMergedTargets) {
   // Expected targets, from the raw points: pairs closer than 0.4 mm by their midpoint, the outlier out.
   const Points3& p = input_->points;

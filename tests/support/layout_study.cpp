@@ -127,9 +127,10 @@ AdequacyCounts scoreAdequacy(const std::vector<SegmentMeasure>& measured,
     const auto it = std::find_if(estimates.begin(), estimates.end(),
                                  [&](const SegmentAdequacy& a) { return a.segment == m.segment; });
     const bool flagged = it != estimates.end() && it->flagged;
+    const bool adequate = !flagged && !(it != estimates.end() && it->tangent_flagged);
     const bool within = m.max_distance <= tolerance;
     ++c.segments;
-    if (!flagged) {
+    if (adequate) {
       ++c.adequate;
       if (within) ++c.adequate_within;
       if (m.max_tangent_deg <= max_tangent_deg) ++c.adequate_tangent;
@@ -145,7 +146,8 @@ AdequacyCounts scoreAdequacy(const std::vector<SegmentMeasure>& measured,
 std::vector<SegmentAdequacy> reportedAdequacy(const planner::PlanReport& report) {
   std::vector<SegmentAdequacy> out;
   for (std::size_t i = 0; i < report.adequacy.segments.size(); ++i)
-    out.push_back({i, report.adequacy.segments[i].estimate, !report.adequacy.segments[i].adequate()});
+    out.push_back({i, report.adequacy.segments[i].estimate, report.adequacy.segments[i].flagged,
+                   report.adequacy.segments[i].tangent_flagged});
   return out;
 }
 

@@ -32,18 +32,19 @@ struct SegmentMeasure {
 /// The planner's adequacy estimate of one segment, as planned for PlanReport::adequacy.
 struct SegmentAdequacy {
   std::size_t segment = 0;
-  double estimate = 0.0;  ///< estimated largest distance of the path from the real curve
-  bool flagged = false;   ///< estimate above the tolerance: "add a target between ..."
+  double estimate = 0.0;         ///< estimated largest distance of the path from the real curve
+  bool flagged = false;          ///< estimate above the tolerance: "add a target between ..."
+  bool tangent_flagged = false;  ///< tangent estimate above its limit (not adequate either)
 };
 
 /// Counts of segments by estimate and measurement; shares are 1 when their denominator is 0.
 struct AdequacyCounts {
   std::size_t segments = 0;
-  std::size_t adequate = 0;           ///< not flagged
-  std::size_t adequate_within = 0;    ///< not flagged, measured distance within the tolerance
-  std::size_t adequate_tangent = 0;   ///< not flagged, tangent error at most the limit
+  std::size_t adequate = 0;           ///< flagged neither for the distance nor for the tangent
+  std::size_t adequate_within = 0;    ///< adequate, measured distance within the tolerance
+  std::size_t adequate_tangent = 0;   ///< adequate, tangent error at most the limit
   std::size_t exceeding = 0;          ///< measured distance above the tolerance
-  std::size_t exceeding_flagged = 0;  ///< ... and flagged
+  std::size_t exceeding_flagged = 0;  ///< ... and flagged for the distance (a tangent flag does not count)
   AdequacyCounts& operator+=(const AdequacyCounts& other);
   double adequateWithinShare() const;    ///< goal >= 0.99
   double exceedingFlaggedShare() const;  ///< goal >= 0.95

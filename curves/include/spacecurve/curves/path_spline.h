@@ -13,6 +13,13 @@ namespace spacecurve::curves {
 /// PathSplineConfig::smoothing: smooth for the targets' estimated noise.
 inline constexpr double kAutoSmoothing = -1.0;
 
+/// What the smoothing weight's being chosen from the same noisy targets adds to the tangent's noise that
+/// tangentNoise carries through for a fixed weight: the median over the segments of the noise measured over
+/// the noise predicted was 1.07-1.18 (Monte Carlo: circles of 30-150 targets at random spacing, sigma
+/// 0.02-0.2, and an open arc, whose first and last 4 segments reached 1.46;
+/// tests/curves/test_tangent_noise.cpp). Interpolated targets need none.
+inline constexpr double kWeightChoiceNoise = 1.13;
+
 /// \brief Options of fitPathSpline.
 struct PathSplineConfig {
   Parameterization parameterization = Parameterization::kCentripetal;  ///< the knots' parameter
@@ -39,10 +46,11 @@ struct PathSplineResult {
   std::vector<double> knot_noise;
   std::vector<double> knot_bias;  ///< per knot, the smoothing's estimated offset from the curve (0: none)
   /// Per segment, the largest standard deviation (radians) of the path's tangent that the targets' noise
-  /// leaves (tangentNoise); empty when not known (sigma 0, a smoothing distance E, over 4000 targets).
+  /// leaves: tangentNoise, times kWeightChoiceNoise when the smoothing's weight was chosen; empty when not
+  /// estimated (sigma 0, a smoothing distance E, over 4000 targets).
   std::vector<double> tangent_noise;
   /// Per segment, the largest turn (radians) of the path's tangent by the smoothing's estimated offsets
-  /// (tangentBias); empty when not smoothed for the noise.
+  /// (tangentBias); empty when not smoothed for the noise or when tangent_noise is empty.
   std::vector<double> tangent_bias;
 };
 

@@ -30,12 +30,13 @@ struct AdequacyConfig {
   double bias_factor = 1.5;  ///< multiplies the knots' estimated systematic offset
   /// A segment whose tangent estimate exceeds this (degrees) is flagged for its tangent; must be > 0.
   double max_tangent_deg = 3.0;
-  /// The tangent's noise (tangentNoise) counts this many of its standard deviations towards the tangent
-  /// estimate: 2.65, the 97th percentile of its turn (2 degrees of freedom across the path, as
-  /// noise_factor), times 1.13: the smoothing's weight, chosen from the same noisy targets, adds 7-18 % to
-  /// the noise tangentNoise carries through for a fixed weight (median over the segments, Monte Carlo on
-  /// circles of 30-150 targets at random spacing, sigma 0.02-0.2; tests/curves/test_tangent_noise.cpp).
-  double tangent_factor = 3.0;
+  /// The tangent's noise (PathSplineResult::tangent_noise) counts this many of its standard deviations
+  /// towards the tangent estimate: the 97th percentile of its turn (2 degrees of freedom across the path),
+  /// as noise_factor.
+  double tangent_factor = 2.65;
+  double tangent_bias_factor = 1.5;  ///< multiplies the turn by the smoothing's cut (tangentBias)
+  /// \throws ConfigError naming the first parameter that is not finite and > 0 (all of them must be).
+  void validate() const;
 };
 
 /// \brief The estimate for one segment, from target `segment` to the next.
@@ -67,8 +68,9 @@ std::vector<double> leaveOneOutDistances(const Points3& targets, const SplineFit
 /// estimate is then sqrt(e^2 + (noise_factor * max(noise at its two knots))^2).
 /// `knot_bias` (optional): the knots' estimated systematic offsets, added as the larger of the two.
 /// `tangent_noise` (optional, one per segment, radians; tangentNoise): the tangent estimate is
-/// atan(tangent_factor * it + bias_factor * `tangent_bias`) (tangentBias, optional, radians), flagged above
-/// max_tangent_deg.
+/// atan(tangent_factor * it + tangent_bias_factor * `tangent_bias`) (tangentBias, optional, radians; counted
+/// only with the noise), flagged above max_tangent_deg. Without `tangent_noise` the tangent is not
+/// estimated: tangent_deg 0, never flagged.
 std::vector<SegmentAdequacy> segmentAdequacy(const Points3& targets, const SplineFittingConfig& spline,
                                              const AdequacyConfig& config = {},
                                              const std::vector<double>* knot_noise = nullptr,

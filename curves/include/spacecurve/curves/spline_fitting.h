@@ -2,6 +2,7 @@
 /// \file spline_fitting.h
 /// \brief Interpolating cubic splines through ordered target points (the paper's section 3.1).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -93,17 +94,36 @@ struct SmoothedTargets {
   /// cut, whose change along the path turns its tangent (tangentBias).
   Points3 bias_offsets;
   /// The chord spans of the smoother's parameter (one per target interval; empty when not smoothed): with
-  /// `lambda`, smoothedImpulse gives the smoother's columns.
+  /// `lambda`, SmootherColumns gives the smoother's columns.
   std::vector<double> spans;
 };
 
-/// \brief Column `i` of the smoother of smoothForNoise, f = H y: the targets' smoothed unit impulse at
-/// target `i` (in x; y and z zero), for the chord `spans` (one per target interval, around the loop when
-/// `closed`) and the weight `lambda` (SmoothedTargets::spans and lambda). H is symmetric, so the noise of
-/// f_k is sum_i H_ki e_i, and a linear map of the smoothed targets sees the noise of target i through its
-/// image of this column. `lambda` = 0: the impulse itself (interpolation).
-/// \throws ConfigError for `i` out of range.
-Points3 smoothedImpulse(const std::vector<double>& spans, double lambda, bool closed, std::size_t i);
+namespace detail {
+struct ClosedSmoother;  // the periodic system, factorised (spline_fitting.cpp)
+}  // namespace detail
+
+/// \brief The columns of the smoother of smoothForNoise, f = H y, one at a time: column `i` is the targets'
+/// smoothed unit impulse at target `i` (in x; y and z zero), for the chord `spans` (one per target interval,
+/// around the loop when `closed`) and the weight `lambda` (SmoothedTargets::spans and lambda).
+/// \details H is symmetric, so the noise of f_k is sum_i H_ki e_i, and a linear map of the smoothed targets
+/// sees the noise of target i through its image of column i (noise gains, tangentNoise). A closed system is
+/// factorised once; an open one is banded, O(n) per column. `lambda` = 0: the impulses themselves
+/// (interpolation). column() may be called from several threads.
+class SmootherColumns {
+ public:
+  /// \throws ConfigError for lambda < 0 or not finite, or, with lambda > 0, fewer targets than a smoothing
+  /// needs (3 open, 4 closed).
+  SmootherColumns(std::vector<double> spans, double lambda, bool closed);
+  std::size_t targets() const;  ///< one more than the spans when open, as many when closed
+  /// Column `i`; \throws ConfigError for `i` out of range.
+  Points3 column(std::size_t i) const;
+
+ private:
+  std::vector<double> spans_;
+  double lambda_ = 0.0;
+  bool closed_ = false;
+  std::shared_ptr<const detail::ClosedSmoother> closed_system_;
+};
 
 /// \brief The targets smoothed for isotropic noise of standard deviation `sigma` per coordinate.
 /// \details Reinsch's choice of the weight (1967): the largest lambda whose residual stays within the noise,

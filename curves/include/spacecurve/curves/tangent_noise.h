@@ -17,7 +17,7 @@ namespace spacecurve::curves {
 /// \details `path` interpolates the smoothed targets (fitPathSpline) with the end conditions of
 /// `interpolation` (its closure is the path's); `spans` and `lambda` are the smoother's
 /// (SmoothedTargets::spans, lambda; lambda = 0: the targets are interpolated as given). For fixed knots the
-/// path is linear in the knots (interpolateSplineAt) and the knots in the targets (smoothedImpulse), so the
+/// path is linear in the knots (interpolateSplineAt) and the knots in the targets (SmootherColumns), so the
 /// noise of p'(t) per coordinate is sigma sqrt(sum_i d_i(t)^2), d_i(t) the derivative of the path's spline
 /// through the smoother's column i; over the speed |p'(t)| it is the tangent's turn (small angles). The
 /// noise's effect on the knots' parameter is of second order and left out. Unlike the knots' noise, this

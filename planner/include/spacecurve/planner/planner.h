@@ -223,10 +223,13 @@ struct NoiseReport {
 
 /// \brief The spline stage's adequacy estimate: the report's `adequacy` object.
 struct AdequacyReport {
-  double tolerance = 0.0;                         ///< PlannerConfig::tolerance in force (input units)
-  std::size_t flagged = 0;                        ///< estimates above the tolerance
-  double max_tangent_error_deg = 0.0;             ///< PlannerConfig::max_tangent_error_deg in force
-  std::size_t tangent_flagged = 0;                ///< tangent estimates above it
+  double tolerance = 0.0;              ///< PlannerConfig::tolerance in force (input units)
+  std::size_t flagged = 0;             ///< estimates above the tolerance
+  double max_tangent_error_deg = 0.0;  ///< PlannerConfig::max_tangent_error_deg in force
+  std::size_t tangent_flagged = 0;     ///< tangent estimates above it
+  /// How the tangent was estimated (the factors in force), or why it was not (then every tangent_deg is 0).
+  std::string tangent_method;
+  bool tangent_estimated = false;  ///< false: sigma 0, a smoothing distance E, or over 4000 targets
   std::vector<curves::SegmentAdequacy> segments;  ///< one per target interval
 };
 
