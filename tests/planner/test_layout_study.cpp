@@ -42,9 +42,11 @@ TEST(AdequacyScore, CountsAdequateExceedingAndFlaggedSegments) {
   std::vector<SegmentAdequacy> with_tangent = estimates;
   with_tangent.push_back({1, 0.1, false, true});
   const AdequacyCounts t = scoreAdequacy(measured, with_tangent, 0.3);
-  EXPECT_EQ(t.adequate, 1u);           // 0 only
-  EXPECT_EQ(t.adequate_tangent, 1u);   // 1.0 degrees
-  EXPECT_EQ(t.exceeding_flagged, 2u);  // still 3, 4: 1 exceeds, flagged for its tangent alone
+  EXPECT_EQ(t.adequate, 1u);              // 0 only
+  EXPECT_EQ(t.adequate_tangent, 1u);      // 1.0 degrees
+  EXPECT_EQ(t.exceeding_flagged, 2u);     // still 3, 4: 1 exceeds, flagged for its tangent alone
+  EXPECT_EQ(t.tangent_flagged_only, 1u);  // 1
+  EXPECT_EQ(c.tangent_flagged_only, 0u);
   // Nothing flagged (today's report): every segment adequate, none of the exceeding ones caught.
   const AdequacyCounts none = scoreAdequacy(measured, {}, 0.3);
   EXPECT_EQ(none.adequate, 5u);

@@ -112,6 +112,7 @@ AdequacyCounts& AdequacyCounts::operator+=(const AdequacyCounts& o) {
   adequate_tangent += o.adequate_tangent;
   exceeding += o.exceeding;
   exceeding_flagged += o.exceeding_flagged;
+  tangent_flagged_only += o.tangent_flagged_only;
   return *this;
 }
 
@@ -127,9 +128,11 @@ AdequacyCounts scoreAdequacy(const std::vector<SegmentMeasure>& measured,
     const auto it = std::find_if(estimates.begin(), estimates.end(),
                                  [&](const SegmentAdequacy& a) { return a.segment == m.segment; });
     const bool flagged = it != estimates.end() && it->flagged;
-    const bool adequate = !flagged && !(it != estimates.end() && it->tangent_flagged);
+    const bool tangent_flagged = it != estimates.end() && it->tangent_flagged;
+    const bool adequate = !flagged && !tangent_flagged;
     const bool within = m.max_distance <= tolerance;
     ++c.segments;
+    if (tangent_flagged && !flagged) ++c.tangent_flagged_only;
     if (adequate) {
       ++c.adequate;
       if (within) ++c.adequate_within;

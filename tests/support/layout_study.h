@@ -40,11 +40,12 @@ struct SegmentAdequacy {
 /// Counts of segments by estimate and measurement; shares are 1 when their denominator is 0.
 struct AdequacyCounts {
   std::size_t segments = 0;
-  std::size_t adequate = 0;           ///< flagged neither for the distance nor for the tangent
-  std::size_t adequate_within = 0;    ///< adequate, measured distance within the tolerance
-  std::size_t adequate_tangent = 0;   ///< adequate, tangent error at most the limit
-  std::size_t exceeding = 0;          ///< measured distance above the tolerance
-  std::size_t exceeding_flagged = 0;  ///< ... and flagged for the distance (a tangent flag does not count)
+  std::size_t adequate = 0;              ///< flagged neither for the distance nor for the tangent
+  std::size_t adequate_within = 0;       ///< adequate, measured distance within the tolerance
+  std::size_t adequate_tangent = 0;      ///< adequate, tangent error at most the limit
+  std::size_t exceeding = 0;             ///< measured distance above the tolerance
+  std::size_t exceeding_flagged = 0;     ///< ... and flagged for the distance (a tangent flag does not count)
+  std::size_t tangent_flagged_only = 0;  ///< flagged for the tangent and not for the distance
   AdequacyCounts& operator+=(const AdequacyCounts& other);
   double adequateWithinShare() const;    ///< goal >= 0.99
   double exceedingFlaggedShare() const;  ///< goal >= 0.95

@@ -58,6 +58,7 @@ void StudyTally::add(const LayoutEvaluation& e, std::size_t max_examples) {
   if (e.planned) max_retreat.push_back(e.max_retreat);
   if (e.planned && e.sigma_true > 0.0) sigma_ratio.push_back(e.sigma_estimate / e.sigma_true);
   adequacy += e.adequacy;
+  if (e.outcome == LayoutOutcome::kSuccess) adequacy_success += e.adequacy;
   for (const SegmentMeasure& m : e.segments) {
     segment_distance.push_back(m.max_distance);
     segment_tangent_deg.push_back(m.max_tangent_deg);
@@ -84,6 +85,13 @@ void StudySummary::printTable(std::FILE* out) const {
   for (int f = 0; f < kLayoutFamilies; ++f)
     if (families_[f].layouts > 0) printRow(out, toString(static_cast<LayoutFamily>(f)), families_[f]);
   printRow(out, "**all**", overall_);
+  const AdequacyCounts& a = overall_.adequacy;
+  const AdequacyCounts& s = overall_.adequacy_success;
+  std::fprintf(out,
+               "\nsegments flagged for the tangent alone: %s; adequate segments tangent <= 3 deg on the "
+               "layouts planned right (%zu): %s\n",
+               shareOf(a.tangent_flagged_only, a.segments).c_str(), overall_.outcomes[0],
+               shareOf(s.adequate_tangent, s.adequate).c_str());
 }
 
 void StudySummary::printExamples(std::FILE* out) const {

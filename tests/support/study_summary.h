@@ -17,7 +17,8 @@ namespace spacecurve::test {
 struct StudyTally {
   std::size_t layouts = 0;
   std::array<std::size_t, kLayoutOutcomes> outcomes{};
-  AdequacyCounts adequacy;  ///< over the segments of every layout that was planned
+  AdequacyCounts adequacy;          ///< over the segments of every layout that was planned
+  AdequacyCounts adequacy_success;  ///< over the segments of the layouts planned right only
   std::vector<double> plan_ms;
   std::vector<double> max_retreat;                            ///< of each planned layout
   std::vector<double> segment_distance, segment_tangent_deg;  ///< each segment's largest errors
