@@ -13,10 +13,11 @@ std::string percent(double share) {
   return text;
 }
 
-std::string shareOf(std::size_t part, std::size_t whole) {
+// "99.9 % (part/whole)", with `digits` decimals (2 where the share is close to 100 %: 99.95 is no 100.0).
+std::string shareOf(std::size_t part, std::size_t whole, int digits = 1) {
   if (whole == 0) return "-";
   char text[64];
-  std::snprintf(text, sizeof text, "%.1f %% (%zu/%zu)",
+  std::snprintf(text, sizeof text, "%.*f %% (%zu/%zu)", digits,
                 100.0 * static_cast<double>(part) / static_cast<double>(whole), part, whole);
   return text;
 }
@@ -91,7 +92,7 @@ void StudySummary::printTable(std::FILE* out) const {
                "\nsegments flagged for the tangent alone: %s; adequate segments tangent <= 3 deg on the "
                "layouts planned right (%zu): %s\n",
                shareOf(a.tangent_flagged_only, a.segments).c_str(), overall_.outcomes[0],
-               shareOf(s.adequate_tangent, s.adequate).c_str());
+               shareOf(s.adequate_tangent, s.adequate, 2).c_str());
 }
 
 void StudySummary::printExamples(std::FILE* out) const {
