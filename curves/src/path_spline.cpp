@@ -41,8 +41,8 @@ PathSplineResult fitPathSpline(const Points3& targets, bool closed, double sigma
     for (std::size_t i = 0; i < smoothed.bias.size() && i < targets.size(); ++i)
       out.knot_bias[i] = smoothed.bias[i];
     out.spline = interpolateSpline(smoothed.points, interpolation);
-    out.tangent_noise = tangentNoise(out.spline, interpolation, smoothed.spans, smoothed.lambda, sigma);
-    if (smoothed.lambda > 0.0)
+    out.tangent_noise = tangentNoise(out.spline, interpolation, smoothed.smoother.get(), sigma);
+    if (smoothed.smoother)  // the weight was chosen from these targets
       for (double& t : out.tangent_noise) t *= kWeightChoiceNoise;
     if (!out.tangent_noise.empty())
       out.tangent_bias = tangentBias(out.spline, interpolation, smoothed.bias_offsets);

@@ -420,14 +420,13 @@ std::vector<double> movingAverageChord(const Points3& points) {
 // where the smoothing averages many and the gain is small).
 constexpr std::size_t kMaxNoiseGainTargets = 4000;
 
-std::vector<double> noiseGain(const std::vector<double>& h, double lambda, bool closed) {
-  const std::size_t n = closed ? h.size() : h.size() + 1;
+std::vector<double> noiseGain(const Smoother& smoother) {
+  const std::size_t n = smoother.targets();
   std::vector<double> gain(n, 0.0);
   if (n > kMaxNoiseGainTargets) return gain;
-  const SmootherColumns columns(h, lambda, closed);
   parallelFor(n, threadsForItems(n * n / 16), [&](std::size_t i) {
     double sum = 0.0;
-    for (const auto& c : columns.column(i)) sum += c.x() * c.x();
+    for (const auto& c : smoother.column(i)) sum += c.x() * c.x();
     gain[i] = std::sqrt(sum);
   });
   return gain;
@@ -437,15 +436,10 @@ std::vector<double> noiseGain(const std::vector<double>& h, double lambda, bool 
 // again with the same weight, H (y - f) = H (I - H) y, in which their noise mostly averages out and the
 // bend's share stays. The noise left (standard deviation at most sigma / 4 per coordinate: the eigenvalues
 // of H (I - H) are mu (1 - mu) <= 1/4) is kept in: the estimate errs on the safe side.
-Points3 smoothingBias(const Points3& y, const Points3& f, const std::vector<double>& h, double lambda,
-                      bool closed) {
+Points3 smoothingBias(const Points3& y, const Points3& f, const Smoother& smoother) {
   Points3 residual(y.size());
   for (std::size_t i = 0; i < y.size(); ++i) residual[i] = y[i] - f[i];
-  if (closed) return smoothClosedFor(residual, h, lambda).values;
-  OpenReinsch solver(residual, h);
-  solver.deviation(lambda, lambda);
-  solver.keep(lambda);
-  return solver.kept().values;
+  return smoother.smooth(residual);
 }
 
 // The C2 cubic through `points` with knots `knots` and spans h_i = knots[i + 1] - knots[i] (given, so that
@@ -486,31 +480,38 @@ curves::CubicSpline3 interpolateWithSpans(const Points3& points, std::vector<dou
 
 }  // namespace
 
-SmootherColumns::SmootherColumns(std::vector<double> spans, double lambda, bool closed)
+Smoother::Smoother(std::vector<double> spans, double lambda, bool closed)
     : spans_(std::move(spans)), lambda_(lambda), closed_(closed) {
   if (!(lambda >= 0.0) || !std::isfinite(lambda))
-    throw ConfigError("smoother columns: lambda must be finite and >= 0, got " + std::to_string(lambda));
+    throw ConfigError("smoother: lambda must be finite and >= 0, got " + std::to_string(lambda));
   if (lambda > 0.0 && spans_.size() < (closed ? 4u : 2u))
-    throw ConfigError("smoother columns: a smoothing needs at least " + std::string(closed ? "4" : "3") +
+    throw ConfigError("smoother: a smoothing needs at least " + std::string(closed ? "4" : "3") +
                       " targets, got " + std::to_string(targets()));
   if (lambda > 0.0 && closed) closed_system_ = std::make_shared<const detail::ClosedSmoother>(spans_, lambda);
 }
 
-std::size_t SmootherColumns::targets() const { return closed_ ? spans_.size() : spans_.size() + 1; }
+std::size_t Smoother::targets() const { return closed_ ? spans_.size() : spans_.size() + 1; }
 
-Points3 SmootherColumns::column(std::size_t i) const {
-  const std::size_t n = targets();
-  if (i >= n)
-    throw ConfigError("smoother columns: target " + std::to_string(i) + " is out of range (" +
-                      std::to_string(n) + " targets)");
-  Points3 impulse(n, Eigen::Vector3d::Zero());
-  impulse[i].x() = 1.0;
-  if (!(lambda_ > 0.0)) return impulse;
-  if (closed_system_) return closed_system_->apply(impulse).values;
-  OpenReinsch solver(impulse, spans_);
+Points3 Smoother::smooth(const Points3& y) const {
+  if (y.size() != targets())
+    throw ConfigError("smoother: " + std::to_string(targets()) + " values expected, got " +
+                      std::to_string(y.size()));
+  if (!(lambda_ > 0.0)) return y;
+  if (closed_system_) return closed_system_->apply(y).values;
+  OpenReinsch solver(y, spans_);
   solver.deviation(lambda_, lambda_);
   solver.keep(lambda_);
   return solver.kept().values;
+}
+
+Points3 Smoother::column(std::size_t i) const {
+  const std::size_t n = targets();
+  if (i >= n)
+    throw ConfigError("smoother: target " + std::to_string(i) + " is out of range (" + std::to_string(n) +
+                      " targets)");
+  Points3 impulse(n, Eigen::Vector3d::Zero());
+  impulse[i].x() = 1.0;
+  return smooth(impulse);
 }
 
 curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance,
@@ -582,9 +583,9 @@ SmoothedTargets smoothForNoise(const Points3& points, double sigma, bool closed,
   if (!best) return out;
   out.points = std::move(best->values);
   out.lambda = best->lambda;
-  out.spans = h;
-  out.noise_gain = noiseGain(h, best->lambda, closed);
-  out.bias_offsets = smoothingBias(points, out.points, h, best->lambda, closed);
+  out.smoother = std::make_shared<const Smoother>(h, best->lambda, closed);  // one factorisation
+  out.noise_gain = noiseGain(*out.smoother);
+  out.bias_offsets = smoothingBias(points, out.points, *out.smoother);
   for (const Eigen::Vector3d& b : out.bias_offsets) out.bias.push_back(b.norm());
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {

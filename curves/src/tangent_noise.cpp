@@ -25,23 +25,27 @@ struct DerivativeVariance {
 }  // namespace
 
 std::vector<double> tangentNoise(const CubicSpline3& path, const SplineFittingConfig& interpolation,
-                                 const std::vector<double>& spans, double lambda, double sigma,
-                                 std::size_t max_targets) {
+                                 const Smoother* smoother, double sigma, std::size_t max_targets) {
   const std::size_t segments = path.segmentCount();
   const bool closed = path.closed();
   const std::size_t n = closed ? segments : segments + 1;
   if (!(sigma > 0.0) || segments == 0 || n < (closed ? 3u : 2u) || n > max_targets) return {};
-  if (lambda > 0.0 && spans.size() != segments)
-    throw ConfigError("tangentNoise: " + std::to_string(segments) + " spans expected, got " +
-                      std::to_string(spans.size()));
+  if (smoother && smoother->targets() != n)
+    throw ConfigError("tangentNoise: a smoother of " + std::to_string(n) + " targets expected, got " +
+                      std::to_string(smoother->targets()));
   SplineFittingConfig config = interpolation;
   config.closed = closed;
   const std::size_t points = segments * kPointsPerSegment;
-  const SmootherColumns columns(lambda > 0.0 ? spans : std::vector<double>(segments, 1.0), lambda, closed);
+  const auto column = [&](std::size_t i) {
+    if (smoother) return smoother->column(i);
+    Points3 impulse(n, Eigen::Vector3d::Zero());  // interpolated as given: H = I
+    impulse[i].x() = 1.0;
+    return impulse;
+  };
   const auto block = [&](std::size_t begin, std::size_t end, DerivativeVariance& v) {
     v.sum.assign(points, 0.0);
     for (std::size_t i = begin; i < end; ++i) {
-      const CubicSpline3 response = interpolateSplineAt(columns.column(i), path.knots(), config);
+      const CubicSpline3 response = interpolateSplineAt(column(i), path.knots(), config);
       for (std::size_t j = 0; j < segments; ++j)
         for (int k = 0; k < kPointsPerSegment; ++k) {
           const double d = response.derivative(j, k / (kPointsPerSegment - 1.0)).x();

@@ -224,13 +224,13 @@ TEST(TangentBias, NoOffsetsNoEstimateAndOnePerKnot) {
 namespace spacecurve::curves {
 namespace {
 
-TEST(SmootherColumns, ColumnsOfASymmetricSmootherThatKeepsConstants) {
+TEST(Smoother, ColumnsOfASymmetricSmootherThatKeepsConstants) {
   // Reinsch's smoother reproduces straight lines, so H 1 = 1: every row, and (H symmetric) every column,
   // sums to 1; H_ik = H_ki. Uneven spans, open and closed.
   const std::vector<double> spans{0.5, 2.0, 1.0, 3.5, 0.3, 1.2, 2.2};
   for (const bool closed : {false, true}) {
     const std::vector<double> h(spans.begin(), spans.end() - (closed ? 0 : 1));
-    const SmootherColumns smoother(h, 2.0, closed);
+    const Smoother smoother(h, 2.0, closed);
     const std::size_t n = smoother.targets();
     ASSERT_EQ(n, closed ? 7u : 7u);
     std::vector<Points3> columns;
@@ -245,11 +245,32 @@ TEST(SmootherColumns, ColumnsOfASymmetricSmootherThatKeepsConstants) {
       EXPECT_NEAR(sum, 1.0, 1e-12) << (closed ? "closed " : "open ") << i;
       EXPECT_LT(columns[i][i].x(), 1.0);  // the weight > 0 spreads the impulse
     }
-    const Points3 impulse = SmootherColumns(h, 0.0, closed).column(2);
+    const Points3 impulse = Smoother(h, 0.0, closed).column(2);
     for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(impulse[k].x(), k == 2 ? 1.0 : 0.0);
     EXPECT_THROW(smoother.column(n), ConfigError);
-    EXPECT_THROW(SmootherColumns(h, -1.0, closed), ConfigError);
-    EXPECT_THROW(SmootherColumns({1.0}, 2.0, closed), ConfigError);  // too few targets to smooth
+    // smooth(y) is H y: the columns' sum weighted by y; an open smoother keeps a straight line in its
+    // parameter (a closed one constants only); another count of values is refused.
+    Points3 y(n);
+    double t = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      y[k] = Eigen::Vector3d(closed ? 2.0 : t, 0.5 * std::sin(3.0 * k), -1.0);
+      if (k < h.size()) t += h[k];
+    }
+    const Points3 f = smoother.smooth(y);
+    for (std::size_t k = 0; k < n; ++k) {
+      double x = 0.0, y_sum = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        x += columns[i][k].x() * y[i].x();
+        y_sum += columns[i][k].x() * y[i].y();
+      }
+      EXPECT_NEAR(f[k].x(), x, 1e-12) << k;
+      EXPECT_NEAR(f[k].y(), y_sum, 1e-12) << k;
+      EXPECT_NEAR(f[k].x(), y[k].x(), 1e-10) << k;  // the line (or the constant) kept
+      EXPECT_NEAR(f[k].z(), -1.0, 1e-12) << k;
+    }
+    EXPECT_THROW(smoother.smooth(Points3(n + 1, Eigen::Vector3d::Zero())), ConfigError);
+    EXPECT_THROW(Smoother(h, -1.0, closed), ConfigError);
+    EXPECT_THROW(Smoother({1.0}, 2.0, closed), ConfigError);  // too few targets to smooth
   }
 }
 
@@ -276,10 +297,11 @@ TEST(TangentNoise, NoEstimateWithoutNoiseOrBeyondTheTargetLimit) {
   Points3 p;
   for (int i = 0; i < 12; ++i) p.push_back(onCircle(0.3 * i));
   const CubicSpline3 path = interpolateSpline(p, {Parameterization::kChordLength, false});
-  EXPECT_TRUE(tangentNoise(path, {}, {}, 0.0, 0.0).empty());
-  EXPECT_TRUE(tangentNoise(path, {}, {}, 0.0, 0.1, 11).empty());
-  EXPECT_EQ(tangentNoise(path, {}, {}, 0.0, 0.1).size(), 11u);
-  EXPECT_THROW(tangentNoise(path, {}, {1.0, 2.0}, 1.0, 0.1), ConfigError);  // spans: one per interval
+  EXPECT_TRUE(tangentNoise(path, {}, nullptr, 0.0).empty());
+  EXPECT_TRUE(tangentNoise(path, {}, nullptr, 0.1, 11).empty());
+  EXPECT_EQ(tangentNoise(path, {}, nullptr, 0.1).size(), 11u);
+  const Smoother other(std::vector<double>(5, 1.0), 1.0, false);  // 6 targets, not the path's 12
+  EXPECT_THROW(tangentNoise(path, {}, &other, 0.1), ConfigError);
 }
 
 TEST(SegmentAdequacy, FlagsATangentTheNoiseOrTheCutMayTurnPastTheLimit) {

@@ -78,6 +78,35 @@ curves::CubicSpline3 interpolateSplineAt(const Points3& points, std::vector<doub
 curves::CubicSpline3 smoothingSpline(const Points3& points, double tolerance,
                                      const std::vector<double>* parameter = nullptr, bool closed = false);
 
+namespace detail {
+struct ClosedSmoother;  // the periodic system, factorised (spline_fitting.cpp)
+}  // namespace detail
+
+/// \brief The smoother of smoothForNoise, f = H y, for the chord `spans` (one per target interval, around the
+/// loop when `closed`) and the weight `lambda` (SmoothedTargets::smoother): applied to any values, or one
+/// column at a time (column `i` is the targets' smoothed unit impulse at target `i`, in x; y, z zero).
+/// \details H is symmetric, so the noise of f_k is sum_i H_ki e_i, and a linear map of the smoothed targets
+/// sees the noise of target i through its image of column i (noise gains, tangentNoise). A closed system is
+/// factorised once; an open one is banded, O(n) per column. `lambda` = 0: the impulses themselves
+/// (interpolation). smooth() and column() may be called from several threads.
+class Smoother {
+ public:
+  /// \throws ConfigError for lambda < 0 or not finite, or, with lambda > 0, fewer targets than a smoothing
+  /// needs (3 open, 4 closed).
+  Smoother(std::vector<double> spans, double lambda, bool closed);
+  std::size_t targets() const;  ///< one more than the spans when open, as many when closed
+  /// H y, one value per target; \throws ConfigError for another count.
+  Points3 smooth(const Points3& y) const;
+  /// Column `i` of H; \throws ConfigError for `i` out of range.
+  Points3 column(std::size_t i) const;
+
+ private:
+  std::vector<double> spans_;
+  double lambda_ = 0.0;
+  bool closed_ = false;
+  std::shared_ptr<const detail::ClosedSmoother> closed_system_;
+};
+
 /// \brief Noisy targets moved to where a smoothing spline for their noise puts them.
 struct SmoothedTargets {
   Points3 points;              ///< one per target, in order
@@ -93,36 +122,9 @@ struct SmoothedTargets {
   /// The same offsets as vectors (y - f smoothed again; `bias` holds their lengths): the direction of the
   /// cut, whose change along the path turns its tangent (tangentBias).
   Points3 bias_offsets;
-  /// The chord spans of the smoother's parameter (one per target interval; empty when not smoothed): with
-  /// `lambda`, SmootherColumns gives the smoother's columns.
-  std::vector<double> spans;
-};
-
-namespace detail {
-struct ClosedSmoother;  // the periodic system, factorised (spline_fitting.cpp)
-}  // namespace detail
-
-/// \brief The columns of the smoother of smoothForNoise, f = H y, one at a time: column `i` is the targets'
-/// smoothed unit impulse at target `i` (in x; y and z zero), for the chord `spans` (one per target interval,
-/// around the loop when `closed`) and the weight `lambda` (SmoothedTargets::spans and lambda).
-/// \details H is symmetric, so the noise of f_k is sum_i H_ki e_i, and a linear map of the smoothed targets
-/// sees the noise of target i through its image of column i (noise gains, tangentNoise). A closed system is
-/// factorised once; an open one is banded, O(n) per column. `lambda` = 0: the impulses themselves
-/// (interpolation). column() may be called from several threads.
-class SmootherColumns {
- public:
-  /// \throws ConfigError for lambda < 0 or not finite, or, with lambda > 0, fewer targets than a smoothing
-  /// needs (3 open, 4 closed).
-  SmootherColumns(std::vector<double> spans, double lambda, bool closed);
-  std::size_t targets() const;  ///< one more than the spans when open, as many when closed
-  /// Column `i`; \throws ConfigError for `i` out of range.
-  Points3 column(std::size_t i) const;
-
- private:
-  std::vector<double> spans_;
-  double lambda_ = 0.0;
-  bool closed_ = false;
-  std::shared_ptr<const detail::ClosedSmoother> closed_system_;
+  /// The smoother that moved them (the chord spans, `lambda`); null when not smoothed. It gives the noise
+  /// and the offsets above, and the columns tangentNoise carries to the tangent.
+  std::shared_ptr<const Smoother> smoother;
 };
 
 /// \brief The targets smoothed for isotropic noise of standard deviation `sigma` per coordinate.

@@ -15,19 +15,18 @@ namespace spacecurve::curves {
 /// of its unit tangent that isotropic noise of `sigma` per coordinate in the targets leaves, over u = 0, 1/4,
 /// ..., 1 of the segment.
 /// \details `path` interpolates the smoothed targets (fitPathSpline) with the end conditions of
-/// `interpolation` (its closure is the path's); `spans` and `lambda` are the smoother's
-/// (SmoothedTargets::spans, lambda; lambda = 0: the targets are interpolated as given). For fixed knots the
-/// path is linear in the knots (interpolateSplineAt) and the knots in the targets (SmootherColumns), so the
+/// `interpolation` (its closure is the path's); `smoother` is the one that moved them
+/// (SmoothedTargets::smoother; null: the targets are interpolated as given). For fixed knots the
+/// path is linear in the knots (interpolateSplineAt) and the knots in the targets (Smoother::column), so the
 /// noise of p'(t) per coordinate is sigma sqrt(sum_i d_i(t)^2), d_i(t) the derivative of the path's spline
 /// through the smoother's column i; over the speed |p'(t)| it is the tangent's turn (small angles). The
 /// noise's effect on the knots' parameter is of second order and left out. Unlike the knots' noise, this
 /// keeps the correlation of neighbouring knots: two close targets smoothed together move together, and
 /// only what differs between them turns the tangent. O(n^2) for n targets: empty for sigma = 0 or more than
 /// `max_targets` targets.
-/// \throws ConfigError for `spans` not one per target interval while `lambda` > 0.
+/// \throws ConfigError for a smoother of another number of targets.
 std::vector<double> tangentNoise(const CubicSpline3& path, const SplineFittingConfig& interpolation,
-                                 const std::vector<double>& spans, double lambda, double sigma,
-                                 std::size_t max_targets = 4000);
+                                 const Smoother* smoother, double sigma, std::size_t max_targets = 4000);
 
 /// \brief Per segment of `path`, the largest turn (radians) of its tangent that the knots' systematic
 /// offsets `offsets` (one per knot, SmoothedTargets::bias_offsets: where the smoothing cuts a bend) give it,
