@@ -36,7 +36,8 @@ double distanceToSegment(const curves::CubicSpline3& spline, std::size_t segment
   return std::sqrt(std::min(best_d, f(0.5 * (lo + hi))));
 }
 
-// The tangent estimate of each segment: atan(tangent_factor * noise + tangent_bias_factor * cut).
+// The tangent estimate of each segment: atan(tangent_factor * noise + tangent_bias_factor * cut +
+// tangent_sampling_factor * sampling slope).
 void estimateTangents(const AdequacyConfig& config, const std::vector<double>* noise,
                       const std::vector<double>* bias, std::vector<SegmentAdequacy>& out) {
   const auto given = [](const std::vector<double>* v) { return v && !v->empty(); };
@@ -47,8 +48,9 @@ void estimateTangents(const AdequacyConfig& config, const std::vector<double>* n
   for (std::size_t j = 0; j < out.size(); ++j) {
     out[j].tangent_noise = (*noise)[j];
     out[j].tangent_bias = given(bias) ? (*bias)[j] : 0.0;
-    const double turn =
-        config.tangent_factor * out[j].tangent_noise + config.tangent_bias_factor * out[j].tangent_bias;
+    const double turn = config.tangent_factor * out[j].tangent_noise +
+                        config.tangent_bias_factor * out[j].tangent_bias +
+                        config.tangent_sampling_factor * out[j].tangent_sampling;
     out[j].tangent_deg = std::atan(turn) * 180.0 / M_PI;
     out[j].tangent_flagged = out[j].tangent_deg > config.max_tangent_deg;
   }
@@ -57,10 +59,13 @@ void estimateTangents(const AdequacyConfig& config, const std::vector<double>* n
 }  // namespace
 
 void AdequacyConfig::validate() const {
-  const std::pair<const char*, double> positive[] = {
-      {"tolerance", tolerance},           {"exponent", exponent},
-      {"guard_factor", guard_factor},     {"max_tangent_deg", max_tangent_deg},
-      {"tangent_factor", tangent_factor}, {"tangent_bias_factor", tangent_bias_factor}};
+  const std::pair<const char*, double> positive[] = {{"tolerance", tolerance},
+                                                     {"exponent", exponent},
+                                                     {"guard_factor", guard_factor},
+                                                     {"max_tangent_deg", max_tangent_deg},
+                                                     {"tangent_factor", tangent_factor},
+                                                     {"tangent_bias_factor", tangent_bias_factor},
+                                                     {"tangent_sampling_factor", tangent_sampling_factor}};
   for (const auto& [name, value] : positive)
     if (!(value > 0.0) || !std::isfinite(value))
       throw ConfigError(std::string("adequacy: ") + name + " must be finite and > 0, got " +
@@ -113,8 +118,10 @@ std::vector<SegmentAdequacy> segmentAdequacy(const Points3& targets, const Splin
   const std::size_t n = targets.size();
   const std::size_t segments = spline.closed ? n : (n > 0 ? n - 1 : 0);
   std::vector<SegmentAdequacy> out(segments);
-  estimateTangents(config, tangent_noise, tangent_bias, out);
-  if (n < 3) return out;
+  if (n < 3) {
+    estimateTangents(config, tangent_noise, tangent_bias, out);
+    return out;
+  }
   const std::vector<double> loo = leaveOneOutDistances(targets, spline, config.window);
   const auto gap = [&](std::size_t j) { return (targets[(j + 1) % n] - targets[j]).norm(); };  // segment j
   // A left-out target at x along a merged gap of length H sees the interpolation error's profile there,
@@ -126,6 +133,7 @@ std::vector<SegmentAdequacy> segmentAdequacy(const Points3& targets, const Splin
     const double profile = std::max(16.0 * r * r, config.min_profile);
     return loo_distance / profile * std::pow(h / merged, config.exponent);
   };
+  std::vector<double> slope(segments, 0.0);  // the sampling error's size over each segment's length
   for (std::size_t j = 0; j < segments; ++j) {
     const double h = gap(j);
     double estimate = 0.0;
@@ -136,6 +144,7 @@ std::vector<SegmentAdequacy> segmentAdequacy(const Points3& targets, const Splin
       estimate = std::max(estimate, scaled(loo[j], before, before + h, h));
     }
     if (has_next) estimate = std::max(estimate, scaled(loo[(j + 1) % n], h, h + gap((j + 1) % n), h));
+    slope[j] = h > 0.0 ? estimate / h : 0.0;
     if (knot_noise) {
       const double noise = config.noise_factor * std::max((*knot_noise)[j], (*knot_noise)[(j + 1) % n]);
       estimate = std::hypot(estimate, noise);
@@ -144,6 +153,15 @@ std::vector<SegmentAdequacy> segmentAdequacy(const Points3& targets, const Splin
     out[j].estimate = config.guard_factor * estimate;
     out[j].flagged = out[j].estimate > config.tolerance;
   }
+  // The tangent at a knot is shared by the segments on its two sides: a segment's tangent sees the sampling
+  // error's slope of its neighbours as well as its own.
+  for (std::size_t j = 0; j < segments; ++j) {
+    double s = slope[j];
+    if (spline.closed || j >= 1) s = std::max(s, slope[(j + segments - 1) % segments]);
+    if (spline.closed || j + 1 < segments) s = std::max(s, slope[(j + 1) % segments]);
+    out[j].tangent_sampling = s;
+  }
+  estimateTangents(config, tangent_noise, tangent_bias, out);
   return out;
 }
 

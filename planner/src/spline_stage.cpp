@@ -16,9 +16,14 @@ std::string tangentMethod(const curves::AdequacyConfig& adequacy, const curves::
   std::string text = "the targets' noise carried through the ";
   text += weighed ? "smoothing and the spline" : "interpolating spline";
   text += " to the tangent (" + formatNumber(adequacy.tangent_factor) + " standard deviations";
-  if (!weighed) return text + ")";
-  return text + ", times " + formatNumber(curves::kWeightChoiceNoise) + " for the weight's choice), plus " +
-         formatNumber(adequacy.tangent_bias_factor) + " times the turn by the smoothing's estimated cut";
+  if (weighed)
+    text += ", times " + formatNumber(curves::kWeightChoiceNoise) + " for the weight's choice), plus " +
+            formatNumber(adequacy.tangent_bias_factor) + " times the turn by the smoothing's estimated cut";
+  else
+    text += ")";
+  return text + ", plus " + formatNumber(adequacy.tangent_sampling_factor) +
+         " times the sampling error's slope (the leave-one-out estimate over the segment's length, its "
+         "neighbours' included)";
 }
 
 }  // namespace

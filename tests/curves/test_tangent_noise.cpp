@@ -330,5 +330,42 @@ TEST(SegmentAdequacy, FlagsATangentTheNoiseOrTheCutMayTurnPastTheLimit) {
       ConfigError);
 }
 
+// Targets exact on the circle every 0.1 rad but for one gap of 1.2 rad: the interpolating spline's error in
+// the gap turns its tangent there and, through the knots they share, in the segments on either side. The
+// sampling slope (the leave-one-out estimate over the segment's length) covers the measured turn there,
+// is shared by the gap's neighbours, and is small away from the gap.
+TEST(SegmentAdequacy, TheSamplingErrorsSlopeCoversTheTangentBesideAGap) {
+  std::vector<double> angles;
+  for (double a = 0.0; a < 1.5; a += 0.1) angles.push_back(a);
+  const std::size_t gap = angles.size() - 1;  // the segment from angles[gap] to angles[gap + 1]
+  for (double a = 2.7; a < 4.2; a += 0.1) angles.push_back(a);
+  Points3 targets;
+  for (const double a : angles) targets.push_back(onCircle(a));
+  const SplineFittingConfig spline{Parameterization::kChordLength, false, EndCondition::kNotAKnot};
+  const CubicSpline3 path = interpolateSpline(targets, spline);
+  const std::vector<double> noise(path.segmentCount(), 1e-9);  // estimated, but no noise
+  const AdequacyConfig config;
+  const std::vector<SegmentAdequacy> a =
+      segmentAdequacy(targets, spline, config, nullptr, nullptr, &noise, nullptr);
+  ASSERT_EQ(a.size(), path.segmentCount());
+  const auto measured = [&](std::size_t j) {  // the largest turn from the circle's tangent (radians)
+    double worst = 0.0;
+    for (int k = 0; k <= 20; ++k) {
+      const double u = k / 20.0;
+      const Eigen::Vector3d d = path.derivative(j, u).normalized();
+      worst = std::max(worst, std::acos(std::min(1.0, d.dot(circleTangent(path.position(j, u))))));
+    }
+    return worst;
+  };
+  for (const std::size_t j : {gap - 1, gap, gap + 1}) {
+    EXPECT_GT(measured(j), 0.5 * M_PI / 180.0) << j;  // the gap turns them
+    EXPECT_GE(std::tan(a[j].tangent_deg * M_PI / 180.0), std::tan(measured(j))) << j;
+  }
+  EXPECT_DOUBLE_EQ(a[gap - 1].tangent_sampling, a[gap].tangent_sampling);
+  EXPECT_DOUBLE_EQ(a[gap + 1].tangent_sampling, a[gap].tangent_sampling);
+  for (std::size_t j = 0; j + 4 < gap; ++j) EXPECT_LT(a[j].tangent_deg, 0.1) << j;
+  for (std::size_t j = gap + 5; j < a.size(); ++j) EXPECT_LT(a[j].tangent_deg, 0.1) << j;
+}
+
 }  // namespace
 }  // namespace spacecurve::curves

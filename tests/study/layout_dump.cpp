@@ -40,7 +40,7 @@ void writePoses(const std::string& path, const planner::PlanResult& plan, const 
 void writeSegments(const std::string& path, const LayoutEvaluation& e, const planner::PlanResult& plan) {
   std::ofstream out = open(path);
   out << "segment,s0,s1,max_distance,max_tangent_deg,exceeds_tolerance,estimate,flagged,tangent_estimate_deg,"
-         "tangent_flagged,tangent_noise,tangent_bias\n";
+         "tangent_flagged,tangent_noise,tangent_bias,tangent_sampling\n";
   const auto& adequacy = plan.report.adequacy.segments;
   for (const SegmentMeasure& m : e.segments) {
     const bool known = m.segment < adequacy.size();
@@ -50,7 +50,8 @@ void writeSegments(const std::string& path, const LayoutEvaluation& e, const pla
         << (known ? adequacy[m.segment].tangent_deg : 0.0) << ','
         << (known && adequacy[m.segment].tangent_flagged ? 1 : 0) << ','
         << (known ? adequacy[m.segment].tangent_noise : 0.0) << ','
-        << (known ? adequacy[m.segment].tangent_bias : 0.0) << '\n';
+        << (known ? adequacy[m.segment].tangent_bias : 0.0) << ','
+        << (known ? adequacy[m.segment].tangent_sampling : 0.0) << '\n';
   }
 }
 

@@ -31,10 +31,15 @@ struct AdequacyConfig {
   /// A segment whose tangent estimate exceeds this (degrees) is flagged for its tangent; must be > 0.
   double max_tangent_deg = 3.0;
   /// The tangent's noise (PathSplineResult::tangent_noise) counts this many of its standard deviations
-  /// towards the tangent estimate: the 97th percentile of its turn (2 degrees of freedom across the path),
-  /// as noise_factor.
-  double tangent_factor = 2.65;
-  double tangent_bias_factor = 1.5;  ///< multiplies the turn by the smoothing's cut (tangentBias)
+  /// towards the tangent estimate: a turn with 2 degrees of freedom exceeds 3.5 of them with probability
+  /// exp(-3.5^2 / 2) = 0.22 % (the 97th percentile, 2.65, left 3 % of the segments near the limit over it).
+  double tangent_factor = 3.5;
+  /// Multiplies the turn by the smoothing's estimated cut (tangentBias): the residuals smoothed again lose
+  /// about half of the cut beside hard bends and at an open curve's ends.
+  double tangent_bias_factor = 2.25;
+  /// Multiplies the sampling error's slope (SegmentAdequacy::tangent_sampling): an error that peaks at e
+  /// mid-gap and vanishes at the knots, 4 e x (h - x) / h^2, leaves them with slope 4 e / h.
+  double tangent_sampling_factor = 4.0;
   /// \throws ConfigError naming the first parameter that is not finite and > 0 (all of them must be).
   void validate() const;
 };
@@ -48,6 +53,9 @@ struct SegmentAdequacy {
   double tangent_deg = 0.0;
   double tangent_noise = 0.0;  ///< its parts: the tangent's noise (standard deviation, radians; tangentNoise)
   double tangent_bias = 0.0;   ///< and the turn by the smoothing's cut (radians; tangentBias)
+  /// and the sampling error's slope: the leave-one-out part of `estimate` over the segment's length, the
+  /// largest of this segment and its neighbours (the knots' tangent is shared; radians)
+  double tangent_sampling = 0.0;
   bool tangent_flagged = false;  ///< tangent_deg above AdequacyConfig::max_tangent_deg
   /// Neither flag: the path there is within the tolerance and its tangent within max_tangent_deg.
   bool adequate() const { return !flagged && !tangent_flagged; }
@@ -68,9 +76,10 @@ std::vector<double> leaveOneOutDistances(const Points3& targets, const SplineFit
 /// estimate is then sqrt(e^2 + (noise_factor * max(noise at its two knots))^2).
 /// `knot_bias` (optional): the knots' estimated systematic offsets, added as the larger of the two.
 /// `tangent_noise` (optional, one per segment, radians; tangentNoise): the tangent estimate is
-/// atan(tangent_factor * it + tangent_bias_factor * `tangent_bias`) (tangentBias, optional, radians; counted
-/// only with the noise), flagged above max_tangent_deg. Without `tangent_noise` the tangent is not
-/// estimated: tangent_deg 0, never flagged.
+/// atan(tangent_factor * it + tangent_bias_factor * `tangent_bias` + tangent_sampling_factor * sampling
+/// slope) (`tangent_bias`: tangentBias, optional, radians; the slope: SegmentAdequacy::tangent_sampling;
+/// both counted only with the noise), flagged above max_tangent_deg. Without `tangent_noise` the tangent is
+/// not estimated: tangent_deg 0, never flagged.
 std::vector<SegmentAdequacy> segmentAdequacy(const Points3& targets, const SplineFittingConfig& spline,
                                              const AdequacyConfig& config = {},
                                              const std::vector<double>* knot_noise = nullptr,
