@@ -74,11 +74,17 @@ std::string worstSegments(const planner::PlanReport& r, Keep keep, Worst worst, 
   return list;
 }
 
-// Weak closure evidence, the target intervals where a target is missing and those whose tangent may be off
-// (worst first, at most 3 named): one warning line each.
+// A cylinder past the targets' extent, weak closure evidence, the target intervals where a target is missing
+// and those whose tangent may be off (worst first, at most 3 named): one warning line each.
 std::string evidenceWarnings(const planner::PlanReport& r, const Points3& targets,
                              const std::string& closed) {
   std::string out;
+  if (r.cylinder && r.cylinder_wide_radius)
+    out += fmt::format(
+        "spacecurve plan: warning: the cylinder's radius ({:.4g}) is past the targets' extent: targets on a "
+        "short arc may lie on other cylinders too; check its axis in the report, or give --radius-max or "
+        "--surface-cloud\n",
+        r.cylinder->radius);
   if (r.order == planner::OrderMethod::kGeneral && r.closure.weak && closed == "auto")
     out += fmt::format(
         "spacecurve plan: warning: the closure evidence is weak ({}); --closed yes or no decides\n",

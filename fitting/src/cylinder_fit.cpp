@@ -550,7 +550,24 @@ std::vector<CylinderFitResult> fitAll(const Points3& points, const Points3* norm
       return found;
     }
   }
-  return {fitUnoriented(points, setup, config)};
+  try {
+    return {fitUnoriented(points, setup, config)};
+  } catch (const NoModelError&) {
+    // Every candidate's radius past the points' extent: a short arc (under 60 degrees) of a seam that
+    // leaves its plane (an axial wave, so not the planar arc's case) is shorter than its radius. Where no
+    // radius_max is given, searched again up to the planar arc's limit; the first error stands if that
+    // fails too (rethrown once the inner handler is done).
+    if (config.radius_max > 0.0) throw;
+    Setup wide = setup;
+    wide.limits.radius_max = arcRadiusMax(setup, config);
+    try {
+      CylinderFitResult result = fitUnoriented(points, wide, config);
+      result.wide_radius = true;
+      return {std::move(result)};
+    } catch (const NoModelError&) {
+    }
+    throw;
+  }
 }
 
 // The checks every reported cylinder passes: enough inliers, radius within the limits, axis near the prior.
@@ -572,7 +589,7 @@ void check(const CylinderFitResult& result, std::size_t n, const Setup& setup,
                        model.inliers);
   }
   detail::HypothesisLimits limits = setup.limits;
-  if (result.planar_arc) limits.radius_max = arcRadiusMax(setup, config);
+  if (result.planar_arc || result.wide_radius) limits.radius_max = arcRadiusMax(setup, config);
   if (model.radius < limits.radius_min || model.radius > limits.radius_max)
     throw NoModelError("no cylinder found: the best fit has radius " + std::to_string(model.radius) +
                            ", outside [" + std::to_string(limits.radius_min) + ", " +

@@ -91,6 +91,7 @@ FitStageResult cylinderOutliers(const Points3& points, const fitting::CylinderFi
   fitting::CylinderFitResult fit = fitting::fitCylinder(points, nullptr, config);
   report.cylinder = fit.model;
   report.cylinder_hypotheses = fit.hypotheses;
+  report.cylinder_wide_radius = fit.wide_radius;
   report.outliers.threshold = fit.model.threshold;
   const double sigma = fitting::thresholdSigma(fit.model.threshold);
   std::vector<bool> inlier(points.size(), false);

@@ -188,6 +188,7 @@ void addFitAndClean(nlohmann::ordered_json& j, const PlanReport& r) {
   if (r.cylinder) {
     nlohmann::ordered_json cyl = cylinderJson(*r.cylinder);
     cyl["hypotheses"] = r.cylinder_hypotheses;
+    cyl["wide_radius"] = r.cylinder_wide_radius;
     j["cylinder"] = cyl;
   }
   j["outliers"] = outliersJson(r);

@@ -252,5 +252,35 @@ TEST_F(Cli, TwoSeamsOnOnePipeAreSeparateCurves) {
   EXPECT_EQ(joined.exit_code, 0) << joined.err;
 }
 
+// A seam of 35 degrees on a cylinder of radius 80, waving 5 up and down: the radius is past the targets'
+// extent (about 51), which the targets of one short curve may determine poorly. The plan warns and the report
+// says so;
+// --radius-max below it keeps the old error.
+TEST_F(Cli, AShortSeamsCylinderPastTheTargetsExtentIsWarnedOf) {
+  std::string text;
+  const double arc = 35.0 * M_PI / 180.0;
+  for (int i = 0; i < 80; ++i) {
+    const double a = arc * (i + 0.3 * std::sin(7.3 * i)) / 79.0;  // uneven spacing
+    const double z = 5.0 * std::sin(2.0 * M_PI * a / arc) + 0.02 * std::sin(13.7 * i);
+    text += std::to_string(80.0 * std::cos(a)) + " " + std::to_string(80.0 * std::sin(a)) + " " +
+            std::to_string(z) + "\n";
+  }
+  writeFile(dir_ / "seam.xyz", text);
+  const CliRun run = runCli(dir_, "plan seam.xyz -o poses.csv --report r.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("warning: the cylinder's radius"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("is past the targets' extent"), std::string::npos) << run.err;
+  const nlohmann::json cylinder = nlohmann::json::parse(readFile(dir_ / "r.json")).at("cylinder");
+  EXPECT_TRUE(cylinder.at("wide_radius").get<bool>());
+  EXPECT_NEAR(cylinder.at("radius").get<double>(), 80.0, 1.0);  // this wave determines it
+  const CliRun limited = runCli(dir_, "plan seam.xyz -o limited.csv --radius-max 40");
+  EXPECT_NE(limited.exit_code, 0);
+  EXPECT_NE(limited.err.find("no cylinder found"), std::string::npos) << limited.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "limited.csv"));
+  const CliRun table1 =
+      runCli(dir_, "plan '" + std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv' -o t.csv");
+  EXPECT_EQ(table1.err.find("past the targets' extent"), std::string::npos) << table1.err;
+}
+
 }  // namespace
 }  // namespace spacecurve::test

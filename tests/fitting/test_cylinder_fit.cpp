@@ -300,27 +300,57 @@ TEST(TwoPeriodClosedWave, TheCylinderTheLoopGoesRoundWinsOverTheOneAcrossIt) {
 namespace spacecurve::fitting {
 namespace {
 
+// `count` points of `truth` at uniformly random angles in [0, arc) and heights in [0, height) (none drawn for
+// 0), with noise `sigma` per coordinate.
+Points3 onArc(const test::TrueCylinder& truth, double arc, double height, int count, double sigma,
+              std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, sigma);
+  Points3 points;
+  for (int i = 0; i < count; ++i) {
+    const double t = arc * unit(rng), h = height > 0.0 ? height * unit(rng) : 0.0;
+    points.push_back(truth.at(t, h) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+  }
+  return points;
+}
+
 // A seam without axial wave: a circular arc of 35-50 degrees on one plane, with noise. The cylinder it
 // lies on has its axis along the plane's normal through the circle's centre (refinement from the direction
 // search used to drift to a radius past the limits: "no cylinder found").
 TEST(PlanarArc, TheArcsOwnCylinderIsFoundWhereRefinementWouldDrift) {
   for (unsigned seed = 1; seed <= 8; ++seed) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> radius(40.0, 95.0), span(35.0, 50.0), unit(0.0, 1.0);
+    std::uniform_real_distribution<double> radius(40.0, 95.0), span(35.0, 50.0);
     const test::TrueCylinder truth = test::tiltedCylinder(rng, radius(rng), 25.0, 10.0);
     const double arc = span(rng) * M_PI / 180.0;
-    std::normal_distribution<double> noise(0.0, 0.08);
-    Points3 points;
-    for (int i = 0; i < 90; ++i) {
-      const double t = arc * unit(rng);
-      points.push_back(truth.axis.point + truth.radius * (std::cos(t) * truth.e1 + std::sin(t) * truth.e2) +
-                       Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
-    }
+    const Points3 points = onArc(truth, arc, 0.0, 90, 0.08, rng);
     CylinderFitResult fit;
     ASSERT_NO_THROW(fit = fitCylinder(points, nullptr, CylinderFitConfig{})) << "seed " << seed;
     EXPECT_NEAR(fit.model.radius, truth.radius, 0.03 * truth.radius) << "seed " << seed;
     EXPECT_LT(axisAngleDeg(fit.model.axis.direction, truth.axis.direction), 3.0) << "seed " << seed;
     EXPECT_GE(fit.inliers.size(), 85u) << "seed " << seed;
+  }
+}
+
+// Targets on a band of a cylinder 30-40 degrees wide (20 high, so the cylinder is determined): its radius
+// is past the points' extent, and every candidate used to leave [0, extent] ("no cylinder found"). Without
+// radius_max the search goes on up to 5 times the extent (wide_radius); with it, the limit holds.
+TEST(ShortArc, ARadiusPastThePointsExtentIsFoundUnlessRadiusMaxForbidsIt) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> radius(70.0, 95.0), span(30.0, 40.0);
+    const test::TrueCylinder truth = test::tiltedCylinder(rng, radius(rng), 25.0, 10.0);
+    const double arc = span(rng) * M_PI / 180.0;
+    const Points3 points = onArc(truth, arc, 20.0, 150, 0.05, rng);
+    CylinderFitResult fit;
+    ASSERT_NO_THROW(fit = fitCylinder(points, nullptr, CylinderFitConfig{})) << "seed " << seed;
+    EXPECT_TRUE(fit.wide_radius) << "seed " << seed;
+    EXPECT_NEAR(fit.model.radius, truth.radius, 0.02 * truth.radius) << "seed " << seed;
+    EXPECT_LT(axisAngleDeg(fit.model.axis.direction, truth.axis.direction), 1.0) << "seed " << seed;
+    EXPECT_GE(fit.inliers.size(), 145u) << "seed " << seed;
+    CylinderFitConfig limited;
+    limited.radius_max = 0.9 * truth.radius;
+    EXPECT_THROW(fitCylinder(points, nullptr, limited), NoModelError) << "seed " << seed;
   }
 }
 

@@ -281,5 +281,27 @@ TEST(LayoutStudy, LayoutsThatFailedBeforeThisRoundArePlannedAlongTheirTruth) {
   }
 }
 
+// Short open seams with an axial wave (30-58 degrees, seeds 4001-6000 of the study): their radius is past
+// the targets' extent, and every candidate used to leave [0, extent] ("no cylinder found"). They are planned
+// now along their truth, the report says the radius is past the extent (`plan` warns), and 4 of the 5 have
+// the true radius; 5352's targets, 40 degrees of one curve, lie on a cylinder of about 206 as well as on its
+// own of 79, which is what the warning is for.
+TEST(LayoutStudy, ShortSeamsPastTheirExtentArePlannedAndSaySo) {
+  std::size_t right_radius = 0;
+  for (const std::uint64_t seed : {4017u, 4772u, 4962u, 5352u, 5712u}) {
+    const Layout layout = generateLayout(seed);
+    ASSERT_EQ(layout.family, LayoutFamily::kOpenSeam);
+    const JudgedPlan j = planAndJudge(layout);
+    EXPECT_EQ(j.evaluation.outcome, LayoutOutcome::kSuccess)
+        << "seed " << seed << ": " << j.evaluation.message;
+    if (j.evaluation.outcome != LayoutOutcome::kSuccess || !j.plan) continue;
+    ASSERT_TRUE(j.plan->report.cylinder) << "seed " << seed;
+    EXPECT_TRUE(j.plan->report.cylinder_wide_radius) << "seed " << seed;
+    const double radius = j.plan->report.cylinder->radius;
+    right_radius += std::abs(radius - layout.surface.radius) < 0.05 * layout.surface.radius ? 1 : 0;
+  }
+  EXPECT_GE(right_radius, 4u);
+}
+
 }  // namespace
 }  // namespace spacecurve::test

@@ -103,6 +103,9 @@ struct CylinderFitResult {
   /// the plane's normal through the circle's centre); its radius may then exceed the points' extent up to
   /// 5 times it where no radius_max is given (an arc of under 60 degrees is shorter than its radius).
   bool planar_arc = false;
+  /// Without normals: no cylinder had a radius within the points' extent, and the search found one up to 5
+  /// times it (no radius_max given): a short arc of a seam that leaves its plane.
+  bool wide_radius = false;
   /// With normals: how the cylinder's patch in the working sample looks (0 without normals).
   std::size_t patch_points = 0;       ///< connected sample points with radial normals within the threshold
   double coverage_deg = 0.0;          ///< angle about the axis they cover

@@ -244,6 +244,10 @@ struct PlanReport {
   std::size_t nan_dropped = 0;                     ///< non-finite points dropped by the reader
   std::optional<fitting::CylinderModel> cylinder;  ///< kRobust: the recovered cylinder
   std::size_t cylinder_hypotheses = 0;             ///< kRobust: candidate cylinders scored
+  /// kRobust: no cylinder within the targets' extent fitted and the radius found is past it
+  /// (fitting::CylinderFitResult::wide_radius): a short arc, whose targets on one curve may lie on other
+  /// cylinders too; the plan warns.
+  bool cylinder_wide_radius = false;
   /// kRobust: the largest angle between a pose's normal and eq. (3)'s z-axis projection at the same point.
   double max_normal_difference_deg = 0.0;
   double median_normal_difference_deg = 0.0;  ///< the median of the same angles
