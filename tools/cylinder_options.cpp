@@ -34,7 +34,8 @@ void addCylinderOptions(CLI::App* cmd, CylinderOptions& o) {
   cmd->add_option("--radius-min", c.radius_min, "Smallest cylinder radius accepted")
       ->check(lengthValue())
       ->capture_default_str();
-  cmd->add_option("--radius-max", c.radius_max, "Largest cylinder radius accepted; 0 = bounding-box diagonal")
+  cmd->add_option("--radius-max", c.radius_max,
+                  "Largest cylinder radius accepted; 0 = bounding-box diagonal (up to 5x for a short arc)")
       ->check(lengthValue())
       ->capture_default_str();
   cmd->add_option("--axis-prior", o.axis_prior, "Expected cylinder axis direction x,y,z");

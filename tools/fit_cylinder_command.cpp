@@ -48,6 +48,8 @@ void parsePlanes(FitCylinderOptions& o) {
 nlohmann::ordered_json cylinderEntry(const fitting::CylinderFitResult& fit, bool given_threshold) {
   nlohmann::ordered_json j = planner::cylinderJson(fit.model);
   j["threshold_source"] = given_threshold ? "given" : fit.used_normals ? "patch" : "inliers";
+  j["planar_arc"] = fit.planar_arc;
+  j["wide_radius"] = fit.wide_radius;
   if (fit.used_normals) {
     j["patch_points"] = fit.patch_points;
     j["coverage_deg"] = fit.coverage_deg;

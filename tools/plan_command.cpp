@@ -119,10 +119,12 @@ std::string evidenceWarnings(const planner::PlanReport& r, const Points3& target
                              segments[i].tangent_deg);
         },
         count);
-    // Smoothed, more targets there average the noise out; interpolated, closer targets make it worse.
+    // More targets there narrow the gaps the sampling part comes from and, smoothed, average the noise out;
+    // an interpolated path keeps its targets' noise, which --smoothing auto averages.
     const std::string remedy = r.smoothing_lambda > 0.0
-                                   ? "more targets there average it out"
-                                   : "the path interpolates them: --smoothing auto averages it";
+                                   ? "more targets there help"
+                                   : "more targets there help; the path interpolates them: --smoothing auto "
+                                     "averages the noise";
     out += fmt::format(
         "spacecurve plan: warning: {} of {} target intervals may have the tangent more than {:.3g} degrees "
         "off the real curve's (targets' noise {:.3g}; {}): {}\n",

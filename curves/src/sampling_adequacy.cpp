@@ -63,12 +63,16 @@ void AdequacyConfig::validate() const {
                                                      {"exponent", exponent},
                                                      {"guard_factor", guard_factor},
                                                      {"max_tangent_deg", max_tangent_deg},
-                                                     {"tangent_factor", tangent_factor},
-                                                     {"tangent_bias_factor", tangent_bias_factor},
-                                                     {"tangent_sampling_factor", tangent_sampling_factor}};
+                                                     {"tangent_factor", tangent_factor}};
   for (const auto& [name, value] : positive)
     if (!(value > 0.0) || !std::isfinite(value))
       throw ConfigError(std::string("adequacy: ") + name + " must be finite and > 0, got " +
+                        std::to_string(value));
+  const std::pair<const char*, double> non_negative[] = {
+      {"tangent_bias_factor", tangent_bias_factor}, {"tangent_sampling_factor", tangent_sampling_factor}};
+  for (const auto& [name, value] : non_negative)
+    if (!(value >= 0.0) || !std::isfinite(value))
+      throw ConfigError(std::string("adequacy: ") + name + " must be finite and >= 0, got " +
                         std::to_string(value));
 }
 

@@ -386,6 +386,9 @@ detail::Cylinder circleInPlane(const Points3& points, const std::vector<std::siz
 // circle may have up to kArcRadiusOfDiagonal times the points' extent (arcs down to about 12 degrees).
 constexpr double kArcRadiusOfDiagonal = 5.0;
 
+// A cylinder found past the points' extent (CylinderFitResult::wide_radius) must hold this share of them.
+constexpr double kWideRadiusInlierFraction = 0.8;
+
 // The points are on one plane when their spread across it is within this many noise sigmas.
 constexpr double kArcPlaneSigmas = 3.0;
 
@@ -552,21 +555,23 @@ std::vector<CylinderFitResult> fitAll(const Points3& points, const Points3* norm
   }
   try {
     return {fitUnoriented(points, setup, config)};
-  } catch (const NoModelError&) {
+  } catch (const NoModelError& first) {
     // Every candidate's radius past the points' extent: a short arc (under 60 degrees) of a seam that
     // leaves its plane (an axial wave, so not the planar arc's case) is shorter than its radius. Where no
-    // radius_max is given, searched again up to the planar arc's limit; the first error stands if that
-    // fails too (rethrown once the inner handler is done).
+    // radius_max is given, searched again up to the planar arc's limit.
     if (config.radius_max > 0.0) throw;
     Setup wide = setup;
     wide.limits.radius_max = arcRadiusMax(setup, config);
+    std::optional<CylinderFitResult> result;
     try {
-      CylinderFitResult result = fitUnoriented(points, wide, config);
-      result.wide_radius = true;
-      return {std::move(result)};
+      result = fitUnoriented(points, wide, config);
     } catch (const NoModelError&) {
+      throw NoModelError(std::string(first.what()) + "; nor up to " + std::to_string(wide.limits.radius_max) +
+                             " (5 times the points' extent, for a short arc)",
+                         first.bestInliers());
     }
-    throw;
+    result->wide_radius = result->model.radius > setup.limits.radius_max;
+    return {std::move(*result)};
   }
 }
 
@@ -574,8 +579,10 @@ std::vector<CylinderFitResult> fitAll(const Points3& points, const Points3* norm
 void check(const CylinderFitResult& result, std::size_t n, const Setup& setup,
            const CylinderFitConfig& config, double fraction) {
   const CylinderModel& model = result.model;
-  // Points on one plane must mostly lie on the circle: a few grid points on some circle prove nothing.
+  // Points on one plane must mostly lie on the circle: a few grid points on some circle prove nothing. A
+  // radius past the points' extent must hold most of them: its cylinder is the less determined.
   if (setup.planar) fraction = std::max(0.5, fraction);
+  if (result.wide_radius) fraction = std::max(kWideRadiusInlierFraction, fraction);
   const auto needed = std::max<std::size_t>(
       kMinPoints, static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(n))));
   if (model.inliers < needed) {

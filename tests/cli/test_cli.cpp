@@ -29,7 +29,8 @@ TEST_F(Cli, PlansTheSampleAndSaysWhereTheOutputsWent) {
   EXPECT_EQ(to_stdout.out, csv);
 }
 
-// Table 1's noise (0.138 from the cylinder) over targets about 6 apart may turn the tangent by 4-8.5 degrees:
+// Table 1's noise (0.138 from the cylinder) over targets about 6 apart, and its sparse bends, may turn the
+// tangent by 5.4-32 degrees:
 // the warning names the worst intervals and the report holds each one's estimate; a wider limit names fewer,
 // 89 degrees none, and the poses do not change.
 TEST_F(Cli, TheTangentWarningAndTheReportAgreeAndFollowTheLimit) {
@@ -253,8 +254,8 @@ TEST_F(Cli, TwoSeamsOnOnePipeAreSeparateCurves) {
 }
 
 // A seam of 35 degrees on a cylinder of radius 80, waving 5 up and down: the radius is past the targets'
-// extent (about 51), which the targets of one short curve may determine poorly. The plan warns and the report
-// says so;
+// extent (the bounding box's diagonal, 49), which the targets of one short curve may determine poorly. The
+// plan warns and the report says so;
 // --radius-max below it keeps the old error.
 TEST_F(Cli, AShortSeamsCylinderPastTheTargetsExtentIsWarnedOf) {
   std::string text;

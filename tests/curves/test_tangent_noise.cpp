@@ -113,7 +113,7 @@ TEST(TangentNoise, SmoothedTargetsAtRandomSpacingMatchMonteCarlo) {
   // sigma sqrt(2) / h. The weight is chosen from each noisy copy, which a fixed weight's prediction leaves
   // out: the path's tangent_noise carries kWeightChoiceNoise for it. Then an open arc.
   // Near an open curve's ends the weight's choice moves the path more: up to 1.46 times the prediction on
-  // its first and last 4 segments (the planner's tangent_factor, 2.65, covers the rest of the tail).
+  // its first and last 4 segments (the adequacy's tangent_factor, 3.5, covers the rest of the tail).
   struct Case {
     int targets;
     double sigma, span;
@@ -330,7 +330,7 @@ TEST(SegmentAdequacy, FlagsATangentTheNoiseOrTheCutMayTurnPastTheLimit) {
       ConfigError);
 }
 
-// Targets exact on the circle every 0.1 rad but for one gap of 1.2 rad: the interpolating spline's error in
+// Targets exact on the circle every 0.1 rad but for one gap of 1.3 rad: the interpolating spline's error in
 // the gap turns its tangent there and, through the knots they share, in the segments on either side. The
 // sampling slope (the leave-one-out estimate over the segment's length) covers the measured turn there,
 // is shared by the gap's neighbours, and is small away from the gap.
@@ -365,6 +365,33 @@ TEST(SegmentAdequacy, TheSamplingErrorsSlopeCoversTheTangentBesideAGap) {
   EXPECT_DOUBLE_EQ(a[gap + 1].tangent_sampling, a[gap].tangent_sampling);
   for (std::size_t j = 0; j + 4 < gap; ++j) EXPECT_LT(a[j].tangent_deg, 0.1) << j;
   for (std::size_t j = gap + 5; j < a.size(); ++j) EXPECT_LT(a[j].tangent_deg, 0.1) << j;
+}
+
+TEST(AdequacyConfig, TheTangentFactorsAreCheckedAndTheCutAndSamplingMayBeLeftOut) {
+  AdequacyConfig config;
+  EXPECT_NO_THROW(config.validate());
+  config.tangent_bias_factor = 0.0;
+  config.tangent_sampling_factor = 0.0;
+  EXPECT_NO_THROW(config.validate());
+  for (const double bad : {-1.0, std::nan(""), HUGE_VAL}) {
+    AdequacyConfig c;
+    c.tangent_sampling_factor = bad;
+    EXPECT_THROW(c.validate(), ConfigError) << bad;
+    c = AdequacyConfig{};
+    c.tangent_bias_factor = bad;
+    EXPECT_THROW(c.validate(), ConfigError) << bad;
+  }
+  AdequacyConfig zero;
+  zero.tangent_factor = 0.0;
+  EXPECT_THROW(zero.validate(), ConfigError);
+  // With both left out, a segment beside a gap is estimated from the noise alone.
+  Points3 p;
+  for (int i = 0; i < 8; ++i) p.push_back(onCircle(0.1 * i + (i >= 4 ? 1.0 : 0.0)));
+  const std::vector<double> noise(7, 1e-9);
+  const std::vector<SegmentAdequacy> a =
+      segmentAdequacy(p, {Parameterization::kChordLength, false}, config, nullptr, nullptr, &noise);
+  for (const SegmentAdequacy& s : a) EXPECT_NEAR(s.tangent_deg, std::atan(3.5e-9) * 180.0 / M_PI, 1e-12);
+  EXPECT_GT(a[3].tangent_sampling, 0.0);  // computed, not counted
 }
 
 }  // namespace

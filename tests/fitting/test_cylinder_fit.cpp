@@ -334,11 +334,13 @@ TEST(PlanarArc, TheArcsOwnCylinderIsFoundWhereRefinementWouldDrift) {
 
 // Targets on a band of a cylinder 30-40 degrees wide (20 high, so the cylinder is determined): its radius
 // is past the points' extent, and every candidate used to leave [0, extent] ("no cylinder found"). Without
-// radius_max the search goes on up to 5 times the extent (wide_radius); with it, the limit holds.
+// radius_max the search goes on up to 5 times the extent (wide_radius); with it, the limit holds. A wide
+// cylinder must hold 80 % of the points.
 TEST(ShortArc, ARadiusPastThePointsExtentIsFoundUnlessRadiusMaxForbidsIt) {
+  int refused = 0;
   for (unsigned seed = 1; seed <= 6; ++seed) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> radius(70.0, 95.0), span(30.0, 40.0);
+    std::uniform_real_distribution<double> radius(70.0, 95.0), span(30.0, 40.0), unit(0.0, 1.0);
     const test::TrueCylinder truth = test::tiltedCylinder(rng, radius(rng), 25.0, 10.0);
     const double arc = span(rng) * M_PI / 180.0;
     const Points3 points = onArc(truth, arc, 20.0, 150, 0.05, rng);
@@ -351,7 +353,17 @@ TEST(ShortArc, ARadiusPastThePointsExtentIsFoundUnlessRadiusMaxForbidsIt) {
     CylinderFitConfig limited;
     limited.radius_max = 0.9 * truth.radius;
     EXPECT_THROW(fitCylinder(points, nullptr, limited), NoModelError) << "seed " << seed;
+    // A third of the points again, 5-15 off the surface: a wide cylinder would hold 75 %, under its 80 %.
+    Points3 cluttered = points;
+    std::uniform_real_distribution<double> off(5.0, 15.0);
+    for (int i = 0; i < 50; ++i) cluttered.push_back(truth.at(arc * unit(rng), 20.0 * unit(rng), off(rng)));
+    try {  // the clutter may widen the extent past the radius: then the fit is not a wide one
+      EXPECT_FALSE(fitCylinder(cluttered, nullptr, CylinderFitConfig{}).wide_radius) << "seed " << seed;
+    } catch (const NoModelError&) {
+      ++refused;
+    }
   }
+  EXPECT_GE(refused, 4);
 }
 
 }  // namespace

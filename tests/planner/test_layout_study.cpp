@@ -298,7 +298,7 @@ TEST(LayoutStudy, ShortSeamsPastTheirExtentArePlannedAndSaySo) {
     ASSERT_TRUE(j.plan->report.cylinder) << "seed " << seed;
     EXPECT_TRUE(j.plan->report.cylinder_wide_radius) << "seed " << seed;
     const double radius = j.plan->report.cylinder->radius;
-    right_radius += std::abs(radius - layout.surface.radius) < 0.05 * layout.surface.radius ? 1 : 0;
+    right_radius += std::abs(radius - layout.surface.radius) < 0.04 * layout.surface.radius ? 1 : 0;
   }
   EXPECT_GE(right_radius, 4u);
 }

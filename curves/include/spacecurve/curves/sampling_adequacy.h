@@ -33,14 +33,20 @@ struct AdequacyConfig {
   /// The tangent's noise (PathSplineResult::tangent_noise) counts this many of its standard deviations
   /// towards the tangent estimate: a turn with 2 degrees of freedom exceeds 3.5 of them with probability
   /// exp(-3.5^2 / 2) = 0.22 % (the 97th percentile, 2.65, left 3 % of the segments near the limit over it).
+  /// The three tangent factors were chosen together on a grid over the layout study's seeds 1-4000 (the
+  /// fewest segments flagged that left none adequate above 3 degrees; docs/benchmark_history.md).
   double tangent_factor = 3.5;
   /// Multiplies the turn by the smoothing's estimated cut (tangentBias): the residuals smoothed again lose
-  /// about half of the cut beside hard bends and at an open curve's ends.
+  /// about half of the cut beside hard bends and at an open curve's ends. 0 leaves the cut out.
   double tangent_bias_factor = 2.25;
-  /// Multiplies the sampling error's slope (SegmentAdequacy::tangent_sampling): an error that peaks at e
-  /// mid-gap and vanishes at the knots, 4 e x (h - x) / h^2, leaves them with slope 4 e / h.
+  /// Multiplies the sampling error's slope (SegmentAdequacy::tangent_sampling). The size of its error over
+  /// the segment's length is the order of the slope: an error peaking at e mid-gap leaves the knots with a
+  /// slope of up to 4 e / h (a parabola; 3.1 e / h for the squared profile the distance estimate assumes).
+  /// 0 leaves the sampling out.
   double tangent_sampling_factor = 4.0;
-  /// \throws ConfigError naming the first parameter that is not finite and > 0 (all of them must be).
+  /// \throws ConfigError naming the first parameter that is not finite and > 0 (tolerance, exponent,
+  /// guard_factor, max_tangent_deg, tangent_factor) or not finite and >= 0 (tangent_bias_factor,
+  /// tangent_sampling_factor).
   void validate() const;
 };
 
@@ -48,15 +54,16 @@ struct AdequacyConfig {
 struct SegmentAdequacy {
   double estimate = 0.0;  ///< estimated largest distance of the path from the real curve
   bool flagged = false;   ///< estimate above the tolerance: a target is missing there
-  /// Estimated largest turn of the path's tangent from the real curve's by the targets' noise (degrees;
-  /// 0: not estimated).
+  /// Estimated largest turn of the path's tangent from the real curve's by the targets' noise, the
+  /// smoothing's cut and the sampling (degrees; 0: not estimated).
   double tangent_deg = 0.0;
   double tangent_noise = 0.0;  ///< its parts: the tangent's noise (standard deviation, radians; tangentNoise)
   double tangent_bias = 0.0;   ///< and the turn by the smoothing's cut (radians; tangentBias)
-  /// and the sampling error's slope: the leave-one-out part of `estimate` over the segment's length, the
-  /// largest of this segment and its neighbours (the knots' tangent is shared; radians)
-  double tangent_sampling = 0.0;
   bool tangent_flagged = false;  ///< tangent_deg above AdequacyConfig::max_tangent_deg
+  /// The third part of tangent_deg, the sampling error's slope: the leave-one-out part of `estimate` over
+  /// the segment's length, the largest of this segment and its neighbours (the knots' tangent is shared;
+  /// radians).
+  double tangent_sampling = 0.0;
   /// Neither flag: the path there is within the tolerance and its tangent within max_tangent_deg.
   bool adequate() const { return !flagged && !tangent_flagged; }
 };

@@ -42,8 +42,10 @@ struct CylinderFitConfig {
   /// dense scan) the inliers are those of the candidate's own patch only (connected, normals radial), not
   /// every point of the scene within the coarse distance.
   double distance_threshold = 0.0;
-  double radius_min = 0.0;                    ///< smallest radius accepted
-  double radius_max = 0.0;                    ///< largest radius accepted; 0: the bounding-box diagonal
+  double radius_min = 0.0;  ///< smallest radius accepted
+  /// Largest radius accepted; 0: the bounding-box diagonal (without normals, up to 5 times it for a short
+  /// arc: CylinderFitResult::planar_arc, wide_radius).
+  double radius_max = 0.0;
   std::optional<Eigen::Vector3d> axis_prior;  ///< expected axis direction (sign does not matter)
   double axis_prior_max_angle_deg = 90.0;     ///< largest angle between the axis and the prior
   /// Without normals: axis directions searched (evenly spread over the hemisphere or the prior's cone).
@@ -103,14 +105,15 @@ struct CylinderFitResult {
   /// the plane's normal through the circle's centre); its radius may then exceed the points' extent up to
   /// 5 times it where no radius_max is given (an arc of under 60 degrees is shorter than its radius).
   bool planar_arc = false;
-  /// Without normals: no cylinder had a radius within the points' extent, and the search found one up to 5
-  /// times it (no radius_max given): a short arc of a seam that leaves its plane.
-  bool wide_radius = false;
   /// With normals: how the cylinder's patch in the working sample looks (0 without normals).
   std::size_t patch_points = 0;       ///< connected sample points with radial normals within the threshold
   double coverage_deg = 0.0;          ///< angle about the axis they cover
   double credit = 0.0;                ///< the patch's score: points, capped per direction of their normals
   double normal_deviation_deg = 0.0;  ///< rms angle between the patch's normals and the radial directions
+  /// Without normals and without radius_max: no cylinder had a radius within the points' extent, and a
+  /// second search up to 5 times it found one past it (a short arc of a seam that leaves its plane). Its
+  /// inliers must then be 80 % of the points or more; a single short curve may lie on other cylinders too.
+  bool wide_radius = false;
 };
 
 /// \brief Recovers the cylinder that most points lie on.

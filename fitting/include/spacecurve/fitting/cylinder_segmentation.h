@@ -53,7 +53,8 @@ class CylinderSegmentation : public pcl::PCLBase<PointT>, public LastFailure {
   /// Inlier distance; 0 (default) is automatic (see CylinderFitConfig::distance_threshold).
   void setDistanceThreshold(double threshold) { config_.distance_threshold = threshold; }
   double getDistanceThreshold() const { return config_.distance_threshold; }  ///< see setDistanceThreshold()
-  /// Accepted radius range; a `max` of 0 means the cloud's bounding-box diagonal.
+  /// Accepted radius range; a `max` of 0 means the cloud's bounding-box diagonal (without normals, up to 5
+  /// times it for a short arc: CylinderFitResult::planar_arc, wide_radius).
   void setRadiusLimits(double min, double max) {
     config_.radius_min = min;
     config_.radius_max = max;
