@@ -1,4 +1,5 @@
 // Octree files: .bt written and read back holds the same occupied cells; bad files are clear InputErrors.
+#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -22,9 +23,9 @@ namespace fs = std::filesystem;
 class OctreeFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ =
-        fs::temp_directory_path() /
-        ("spacecurve_octree_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("spacecurve_octree_" + std::to_string(::getpid()) + "_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -1,6 +1,7 @@
 // `plan --scene`: the colliding poses of the cylinder-plus-box scene, the same answer from the .bt that
 // --octomap-out wrote, and bad scenes or tool sizes as one-line errors with nothing written.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -25,7 +26,7 @@ class ClearanceCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("spacecurve_clearance_" +
+           ("spacecurve_clearance_" + std::to_string(::getpid()) + "_" +
             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);

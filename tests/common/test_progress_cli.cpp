@@ -1,5 +1,6 @@
 // `spacecurve plan` and its stderr: off a terminal no bar is drawn; --quiet silences the summary line too.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -32,7 +33,7 @@ class ProgressCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("spacecurve_progress_" +
+           ("spacecurve_progress_" + std::to_string(::getpid()) + "_" +
             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);

@@ -1,6 +1,7 @@
 // The fast PCD path (mmap, in-place parsing) against PCL's own reader on the same files: ascii and binary,
 // float and double coordinates among other fields, organized clouds with NaN holes, a viewpoint; and the
 // files it must leave to the checked PCL path.
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,7 +24,8 @@ class PcdFastReader : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("spacecurve_fastpcd_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           ("spacecurve_fastpcd_" + std::to_string(::getpid()) + "_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
   }

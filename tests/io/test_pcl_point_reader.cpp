@@ -1,3 +1,4 @@
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,7 +21,8 @@ class PclPointReader : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("spacecurve_pcl_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+           ("spacecurve_pcl_" + std::to_string(::getpid()) + "_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
     // An organized 4x3 cloud with two NaN holes.

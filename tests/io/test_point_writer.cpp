@@ -1,4 +1,5 @@
 // io::writePoints and the attribute readers: what is written is read back, per format, to its precision.
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 
@@ -25,9 +26,9 @@ PointSet sample() {
 class PointWriter : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ =
-        fs::temp_directory_path() /
-        ("spacecurve_writer_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("spacecurve_writer_" + std::to_string(::getpid()) + "_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

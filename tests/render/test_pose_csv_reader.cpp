@@ -1,4 +1,5 @@
 // readPoseCsv: the pose CSV of writePoseCsv read back (a helix, hand-built frames), closure, bad files.
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -37,7 +38,7 @@ class PoseCsvReader : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("spacecurve_pose_reader_" +
+           ("spacecurve_pose_reader_" + std::to_string(::getpid()) + "_" +
             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
   }

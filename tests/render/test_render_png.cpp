@@ -90,9 +90,9 @@ std::set<std::string> entries(const fs::path& dir) {
 class RenderPng : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ =
-        fs::temp_directory_path() /
-        ("spacecurve_render_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("spacecurve_render_" + std::to_string(::getpid()) + "_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     fs::copy_file(SPACECURVE_SAMPLES_DIR "/seed_table1.tsv", dir_ / "table1.tsv");
