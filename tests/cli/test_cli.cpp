@@ -277,7 +277,8 @@ TEST_F(Cli, AShortSeamsCylinderPastTheTargetsExtentIsWarnedOf) {
   const CliRun limited = runCli(dir_, "plan seam.xyz -o limited.csv --radius-max 40");
   EXPECT_NE(limited.exit_code, 0);
   EXPECT_NE(limited.err.find("no cylinder found"), std::string::npos) << limited.err;
-  EXPECT_FALSE(std::filesystem::exists(dir_ / "limited.csv"));
+  EXPECT_EQ(entries(dir_),
+            (std::set<std::string>{"seam.xyz", "poses.csv", "r.json"}));  // nothing half-written
   const CliRun table1 =
       runCli(dir_, "plan '" + std::string(SPACECURVE_SAMPLES_DIR) + "/seed_table1.tsv' -o t.csv");
   EXPECT_EQ(table1.err.find("past the targets' extent"), std::string::npos) << table1.err;

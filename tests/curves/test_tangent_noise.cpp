@@ -390,7 +390,8 @@ TEST(AdequacyConfig, TheTangentFactorsAreCheckedAndTheCutAndSamplingMayBeLeftOut
   const std::vector<double> noise(7, 1e-9);
   const std::vector<SegmentAdequacy> a =
       segmentAdequacy(p, {Parameterization::kChordLength, false}, config, nullptr, nullptr, &noise);
-  for (const SegmentAdequacy& s : a) EXPECT_NEAR(s.tangent_deg, std::atan(3.5e-9) * 180.0 / M_PI, 1e-12);
+  for (const SegmentAdequacy& s : a)
+    EXPECT_NEAR(s.tangent_deg, std::atan(config.tangent_factor * 1e-9) * 180.0 / M_PI, 1e-12);
   EXPECT_GT(a[3].tangent_sampling, 0.0);  // computed, not counted
 }
 
