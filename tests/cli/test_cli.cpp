@@ -30,7 +30,7 @@ TEST_F(Cli, PlansTheSampleAndSaysWhereTheOutputsWent) {
 }
 
 // Table 1's noise (0.138 from the cylinder) over targets about 6 apart, and its sparse bends, may turn the
-// tangent by 5.4-32 degrees:
+// tangent by 6.9-42 degrees:
 // the warning names the worst intervals and the report holds each one's estimate; a wider limit names fewer,
 // 89 degrees none, and the poses do not change.
 TEST_F(Cli, TheTangentWarningAndTheReportAgreeAndFollowTheLimit) {

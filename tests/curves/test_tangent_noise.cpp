@@ -113,7 +113,7 @@ TEST(TangentNoise, SmoothedTargetsAtRandomSpacingMatchMonteCarlo) {
   // sigma sqrt(2) / h. The weight is chosen from each noisy copy, which a fixed weight's prediction leaves
   // out: the path's tangent_noise carries kWeightChoiceNoise for it. Then an open arc.
   // Near an open curve's ends the weight's choice moves the path more: up to 1.46 times the prediction on
-  // its first and last 4 segments (the adequacy's tangent_factor, 3.5, covers the rest of the tail).
+  // its first and last 4 segments (the adequacy's tangent_factor, 4.5, covers the rest of the tail).
   struct Case {
     int targets;
     double sigma, span;

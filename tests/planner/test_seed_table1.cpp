@@ -108,7 +108,7 @@ TEST(SeedTable1Robust, TheTangentIsEstimatedOrSaidNotToBe) {
   const io::PointSet input = io::readPoints(kSamples + "/seed_table1.tsv");
   const PlanReport robust = plan(input).report;
   EXPECT_TRUE(robust.adequacy.tangent_estimated);
-  EXPECT_NE(robust.adequacy.tangent_method.find("3.5 standard deviations"), std::string::npos);
+  EXPECT_NE(robust.adequacy.tangent_method.find("4.5 standard deviations"), std::string::npos);
   EXPECT_NE(robust.adequacy.tangent_method.find("sampling error's slope"), std::string::npos);
   for (const curves::SegmentAdequacy& a : robust.adequacy.segments) {
     EXPECT_GT(a.tangent_noise, 0.0);
