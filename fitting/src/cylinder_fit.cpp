@@ -154,8 +154,15 @@ constexpr double kRoundInlierShare = 0.9;
 // close to their arc. All of them keep the points within the threshold; those with the axis off the plane's
 // normal (two more free parameters) fit the noise a little better, by a margin that changes with rounding
 // (28 % on one arc under clang, 5 % under gcc). The arc's own cylinder (planarArc), the one model that
-// needs no more than the arc, is taken whenever it keeps kPlanarInlierShare of the best one's inliers.
+// needs no more than the arc, is taken whenever it keeps kPlanarInlierShare of the best one's inliers with
+// a threshold (its own robust noise) within kPlanarThresholdRatio of the best one's. A curve may lie on one
+// plane and on a cylinder whose axis is not the plane's normal: a seam with an axial wave of about one
+// period per turn is nearly the cylinder's section by a tilted plane, an ellipse. The circle in that plane
+// then misses the ellipse by up to R (1 / cos(tilt) - 1) / 2, its threshold grows to the coarse one and
+// keeps every point, while the true cylinder holds them at their noise (layout seed 14822: 15 degrees off
+// the true axis, a threshold 5.5 times the true cylinder's, the noise estimated 6.6 times too high).
 constexpr double kPlanarInlierShare = 0.95;
+constexpr double kPlanarThresholdRatio = 1.5;
 
 // MSAC charges every point outside the coarse threshold its square: a cylinder that leaves the outliers
 // out (its own robust threshold tight) scores worse than a wrong one wide enough to take them in. Of the
@@ -185,6 +192,7 @@ const Contender& bestScored(const std::vector<Contender>& contenders) {
   for (const Contender& c : contenders)
     if (c.planar &&
         static_cast<double>(c.inliers) >= kPlanarInlierShare * static_cast<double>(best.inliers) &&
+        c.settled.threshold <= kPlanarThresholdRatio * best.settled.threshold &&
         (planar == nullptr || c.score < planar->score))
       planar = &c;
   return planar != nullptr ? *planar : best;

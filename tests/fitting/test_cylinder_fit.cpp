@@ -366,5 +366,44 @@ TEST(ShortArc, ARadiusPastThePointsExtentIsFoundUnlessRadiusMaxForbidsIt) {
   EXPECT_GE(refused, 4);
 }
 
+// A seam whose axial wave runs about one period per turn is nearly the cylinder's section by a tilted plane:
+// an ellipse on one plane and on the cylinder. Here exactly so (height R tan(tilt) cos(t - phase), 200-260
+// degrees of it, tilt 10-20 degrees). The circle in that plane misses the ellipse by up to
+// R (1 / cos(tilt) - 1) / 2 (0.6-2.9 here) and kept every point at the coarse threshold; it was taken as the
+// arc's own cylinder over the true one, which holds the points at their noise (layout seed 14822). An
+// ellipse lies on two cylinders of its minor semi-axis, their axes mirrored about the plane's normal: the
+// points cannot tell them apart, either is right.
+TEST(PlanarArc, AnEllipseOnATiltedPlaneIsFittedOnItsCylinderNotThePlanesCircle) {
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> radius(50.0, 95.0), span(200.0, 260.0), tilt(10.0, 20.0),
+        unit(0.0, 1.0);
+    const test::TrueCylinder truth = test::tiltedCylinder(rng, radius(rng), 25.0, 10.0);
+    const double arc = span(rng) * M_PI / 180.0, slope = std::tan(tilt(rng) * M_PI / 180.0);
+    const double phase = 2.0 * M_PI * unit(rng), sigma = 0.09;
+    std::normal_distribution<double> noise(0.0, sigma);
+    Points3 points;
+    for (int i = 0; i < 120; ++i) {
+      const double t = arc * unit(rng);
+      points.push_back(truth.at(t, truth.radius * slope * std::cos(t - phase)) +
+                       Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    }
+    const Eigen::Vector3d d = truth.axis.direction,
+                          u = std::cos(phase) * truth.e1 + std::sin(phase) * truth.e2;
+    const Eigen::Vector3d normal = (d - slope * u).normalized();  // the plane (q - p) . d = slope (q - p) . u
+    const Eigen::Vector3d mirrored = 2.0 * d.dot(normal) * normal - d;
+    CylinderFitResult fit;
+    ASSERT_NO_THROW(fit = fitCylinder(points, nullptr, CylinderFitConfig{})) << "seed " << seed;
+    EXPECT_FALSE(fit.planar_arc) << "seed " << seed;
+    EXPECT_NEAR(fit.model.radius, truth.radius, 0.01 * truth.radius) << "seed " << seed;
+    EXPECT_LT(
+        std::min(axisAngleDeg(fit.model.axis.direction, d), axisAngleDeg(fit.model.axis.direction, mirrored)),
+        1.0)
+        << "seed " << seed;
+    EXPECT_LT(fit.model.rms, 2.0 * sigma) << "seed " << seed;
+    EXPECT_GE(fit.inliers.size(), 115u) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace spacecurve::fitting
