@@ -154,8 +154,10 @@ constexpr double kRoundInlierShare = 0.9;
 // close to their arc. All of them keep the points within the threshold; those with the axis off the plane's
 // normal (two more free parameters) fit the noise a little better, by a margin that changes with rounding
 // (28 % on one arc under clang, 5 % under gcc). The arc's own cylinder (planarArc), the one model that
-// needs no more than the arc, is taken whenever it keeps kPlanarInlierShare of the best one's inliers with
-// a threshold (its own robust noise) within kPlanarThresholdRatio of the best one's. A curve may lie on one
+// needs no more than the arc, is taken whenever it keeps kPlanarInlierShare of the inliers of the contender
+// chosen before it (best scored, or tightest) with a threshold (its own robust noise) within
+// kPlanarThresholdRatio of that one's (with a fixed distance_threshold every contender has it, and only the
+// inliers count). A curve may lie on one
 // plane and on a cylinder whose axis is not the plane's normal: a seam with an axial wave of about one
 // period per turn is nearly the cylinder's section by a tilted plane, an ellipse. The circle in that plane
 // then misses the ellipse by up to R (1 / cos(tilt) - 1) / 2, its threshold grows to the coarse one and

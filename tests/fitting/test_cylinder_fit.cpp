@@ -369,10 +369,10 @@ TEST(ShortArc, ARadiusPastThePointsExtentIsFoundUnlessRadiusMaxForbidsIt) {
 // A seam whose axial wave runs about one period per turn is nearly the cylinder's section by a tilted plane:
 // an ellipse on one plane and on the cylinder. Here exactly so (height R tan(tilt) cos(t - phase), 200-260
 // degrees of it, tilt 10-20 degrees). The circle in that plane misses the ellipse by up to
-// R (1 / cos(tilt) - 1) / 2 (0.6-2.9 here) and kept every point at the coarse threshold; it was taken as the
-// arc's own cylinder over the true one, which holds the points at their noise (layout seed 14822). An
-// ellipse lies on two cylinders of its minor semi-axis, their axes mirrored about the plane's normal: the
-// points cannot tell them apart, either is right.
+// R (1 / cos(tilt) - 1) / 2 (0.4-3.1 for these radii and tilts) and kept every point at the coarse threshold;
+// it was taken as the arc's own cylinder over the true one, which holds the points at their noise (layout
+// seed 14822). An ellipse lies on two cylinders of its minor semi-axis, their axes mirrored about the plane's
+// normal: the points cannot tell them apart, either is right.
 TEST(PlanarArc, AnEllipseOnATiltedPlaneIsFittedOnItsCylinderNotThePlanesCircle) {
   for (unsigned seed = 1; seed <= 8; ++seed) {
     std::mt19937 rng(seed);

@@ -31,10 +31,10 @@ struct AdequacyConfig {
   /// A segment whose tangent estimate exceeds this (degrees) is flagged for its tangent; must be > 0.
   double max_tangent_deg = 3.0;
   /// The tangent's noise (PathSplineResult::tangent_noise) counts this many of its standard deviations
-  /// towards the tangent estimate: 3.5 of them for a turn with 2 degrees of freedom (exceeded with
-  /// probability exp(-3.5^2 / 2) = 0.22 %), over 0.78, a little below the 5th percentile of the noise
-  /// estimate over the true noise in the layout study (0.79-0.81 on each 2,000 seeds: a sigma from the median
-  /// of 30-200 residuals is that far low on one layout in 20). The three tangent factors were chosen together
+  /// towards the tangent estimate. 4.5 = 3.5 / 0.78: a turn with 2 degrees of freedom exceeds 3.5 of them
+  /// with probability exp(-3.5^2 / 2) = 0.22 %, and the noise sigma (the median of 30-200 residuals) is
+  /// below 0.78-0.8 of the true one on one layout in 20 (the layout study's 5th percentile, 0.79-0.81 on
+  /// each 2,000 seeds). The three tangent factors were chosen together
   /// on a grid over the layout study's seeds 1-12000: the fewest segments flagged that left none adequate
   /// above 3 degrees with the estimates 3 % lower (docs/benchmark_history.md; 3.5, 2.25 and 4, chosen on
   /// seeds 1-4000, left 10 over on 4001-12000).
@@ -45,8 +45,8 @@ struct AdequacyConfig {
   /// Multiplies the sampling error's slope (SegmentAdequacy::tangent_sampling). The size of its error over
   /// the segment's length is the order of the slope: an error peaking at e mid-gap leaves the knots with a
   /// slope of up to 4 e / h (a parabola; 3.1 e / h for the squared profile the distance estimate assumes);
-  /// 6, for the leave-one-out estimate falls short beside a gap much longer than its neighbours. 0 leaves
-  /// the sampling out.
+  /// 6 rather than 4, because the leave-one-out estimate falls short beside a gap much longer than its
+  /// neighbours. 0 leaves the sampling out.
   double tangent_sampling_factor = 6.0;
   /// \throws ConfigError naming the first parameter that is not finite and > 0 (tolerance, exponent,
   /// guard_factor, max_tangent_deg, tangent_factor) or not finite and >= 0 (tangent_bias_factor,
