@@ -218,6 +218,7 @@ if(SPACECURVE_BUILD_RENDERER)
 find_package(PNG REQUIRED)
 add_executable(test_render_png render/test_render_png.cpp)
 target_link_libraries(test_render_png PRIVATE GTest::gtest GTest::gtest_main PNG::PNG nlohmann_json::nlohmann_json)
+target_include_directories(test_render_png PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_render_png PRIVATE
   SPACECURVE_SAMPLES_DIR="${SPACECURVE_SAMPLES_DIR}" SPACECURVE_CLI="$<TARGET_FILE:spacecurve_cli>")
 spacecurve_warnings(test_render_png)

@@ -121,10 +121,9 @@ std::string evidenceWarnings(const planner::PlanReport& r, const Points3& target
         count);
     // More targets there narrow the gaps the sampling part comes from and, smoothed, average the noise out;
     // an interpolated path keeps its targets' noise, which --smoothing auto averages.
-    const std::string remedy = r.smoothing_lambda > 0.0
-                                   ? "more targets there help"
-                                   : "more targets there help; the path interpolates them: --smoothing auto "
-                                     "averages the noise";
+    const std::string remedy =
+        std::string("more targets there help") +
+        (r.smoothing_lambda > 0.0 ? "" : "; the path interpolates them: --smoothing auto averages the noise");
     out += fmt::format(
         "spacecurve plan: warning: {} of {} target intervals may have the tangent more than {:.3g} degrees "
         "off the real curve's (targets' noise {:.3g}; {}): {}\n",

@@ -1,5 +1,4 @@
 // Octree files: .bt written and read back holds the same occupied cells; bad files are clear InputErrors.
-#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include "spacecurve/clearance/octree_file.h"
 #include "spacecurve/common/error.h"
 #include "support/clearance_scene.h"
+#include "support/scratch_dir.h"
 
 namespace spacecurve::clearance {
 namespace {
@@ -22,13 +22,7 @@ namespace fs = std::filesystem;
 
 class OctreeFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spacecurve_octree_" + std::to_string(::getpid()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = spacecurve::test::scratchDir("octree"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   void write(const std::string& name, const std::string& bytes) const {

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.h"
+
 namespace spacecurve::test {
 namespace fs = std::filesystem;
 
@@ -73,13 +75,7 @@ inline std::set<std::string> entries(const fs::path& dir) {
 /// A fresh scratch folder per test, named after it, removed afterwards.
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    // The process id keeps runs of the same test in other trees (or the sanitizer tree) apart.
-    dir_ = fs::temp_directory_path() / ("spacecurve_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = scratchDir("cli"); }
   void TearDown() override {
     std::error_code ec;
     fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);

@@ -1,7 +1,6 @@
 // `plan --scene`: the colliding poses of the cylinder-plus-box scene, the same answer from the .bt that
 // --octomap-out wrote, and bad scenes or tool sizes as one-line errors with nothing written.
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +13,7 @@
 
 #include "cli/cli_run.h"
 #include "support/clearance_scene.h"
+#include "support/scratch_dir.h"
 
 namespace {
 using spacecurve::test::CliRun;
@@ -25,11 +25,7 @@ namespace fs = std::filesystem;
 class ClearanceCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spacecurve_clearance_" + std::to_string(::getpid()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = spacecurve::test::scratchDir("clearance");
     std::ofstream targets(dir_ / "targets.csv");  // 36 targets, every 10 degrees on the circle z = 50
     targets << "x,y,z\n";
     for (int i = 0; i < 36; ++i)

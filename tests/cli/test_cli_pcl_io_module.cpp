@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/cli_run.h"
+#include "support/scratch_dir.h"
 
 namespace spacecurve::test {
 namespace {
@@ -14,10 +15,7 @@ namespace {
 class PclIoModule : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("spacecurve_pcl_io_module_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = spacecurve::test::scratchDir("pcl_io_module");
     fs::copy_file(fs::path(SPACECURVE_SAMPLES_DIR) / "seed_table1.tsv", dir_ / "in.tsv");
   }
   void TearDown() override { fs::remove_all(dir_); }

@@ -1,6 +1,5 @@
 // `spacecurve plan` and its stderr: off a terminal no bar is drawn; --quiet silences the summary line too.
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "cli/cli_run.h"
+#include "support/scratch_dir.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -31,13 +31,7 @@ int planTable1(const fs::path& dir, const std::string& extra) {
 
 class ProgressCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spacecurve_progress_" + std::to_string(::getpid()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = spacecurve::test::scratchDir("progress"); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };

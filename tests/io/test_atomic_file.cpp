@@ -14,6 +14,7 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/atomic_file.h"
+#include "support/scratch_dir.h"
 
 namespace spacecurve::io {
 namespace {
@@ -21,13 +22,7 @@ namespace fs = std::filesystem;
 
 class AtomicFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spacecurve_atomic_" + std::to_string(::getpid()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = spacecurve::test::scratchDir("atomic"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::size_t entries() const {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), {}));

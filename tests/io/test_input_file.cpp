@@ -19,6 +19,7 @@
 #include "spacecurve/io/input_file.h"
 #include "spacecurve/io/point_reader.h"
 #include "spacecurve/writers/pose_csv_reader.h"
+#include "support/scratch_dir.h"
 
 namespace spacecurve::io {
 namespace {
@@ -26,12 +27,7 @@ namespace fs = std::filesystem;
 
 class InputFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("spacecurve_input_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = spacecurve::test::scratchDir("input"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const char* name) const { return (dir_ / name).string(); }
   // The message of checkInputFile(`name`), "" if it passes.

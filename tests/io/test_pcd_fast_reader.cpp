@@ -1,7 +1,6 @@
 // The fast PCD path (mmap, in-place parsing) against PCL's own reader on the same files: ascii and binary,
 // float and double coordinates among other fields, organized clouds with NaN holes, a viewpoint; and the
 // files it must leave to the checked PCL path.
-#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,19 +15,14 @@
 
 #include "../../io/src/pcd_fast_reader.h"
 #include "spacecurve/io/point_reader.h"
+#include "support/scratch_dir.h"
 
 namespace spacecurve::io {
 namespace {
 
 class PcdFastReader : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("spacecurve_fastpcd_" + std::to_string(::getpid()) + "_" +
-            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = spacecurve::test::scratchDir("fastpcd"); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 

@@ -1,4 +1,3 @@
-#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +11,7 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/point_reader.h"
+#include "support/scratch_dir.h"
 #include "support/shared_data.h"
 
 namespace spacecurve::io {
@@ -20,11 +20,7 @@ namespace {
 class PclPointReader : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("spacecurve_pcl_" + std::to_string(::getpid()) + "_" +
-            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
+    dir_ = spacecurve::test::scratchDir("pcl");
     // An organized 4x3 cloud with two NaN holes.
     cloud_.width = 4;
     cloud_.height = 3;

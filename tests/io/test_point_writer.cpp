@@ -1,5 +1,4 @@
 // io::writePoints and the attribute readers: what is written is read back, per format, to its precision.
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 
@@ -8,6 +7,7 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/point_reader.h"
 #include "spacecurve/io/point_writer.h"
+#include "support/scratch_dir.h"
 
 namespace spacecurve::io {
 namespace {
@@ -25,13 +25,7 @@ PointSet sample() {
 
 class PointWriter : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spacecurve_writer_" + std::to_string(::getpid()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = spacecurve::test::scratchDir("writer"); }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };

@@ -13,6 +13,7 @@
 
 #include "spacecurve/common/error.h"
 #include "spacecurve/io/point_reader.h"
+#include "support/scratch_dir.h"
 
 namespace spacecurve::io {
 namespace {
@@ -20,12 +21,7 @@ namespace fs = std::filesystem;
 
 class ReaderLimits : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("spacecurve_limits_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = spacecurve::test::scratchDir("limits"); }
   void TearDown() override { fs::remove_all(dir_); }
   // Writes `content` to `name` and returns the InputError message of reading it ("" if it reads).
   std::string errorOf(const std::string& name, const std::string& content) const {

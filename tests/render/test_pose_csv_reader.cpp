@@ -1,5 +1,4 @@
 // readPoseCsv: the pose CSV of writePoseCsv read back (a helix, hand-built frames), closure, bad files.
-#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +8,7 @@
 #include "spacecurve/common/error.h"
 #include "spacecurve/writers/pose_csv.h"
 #include "spacecurve/writers/pose_csv_reader.h"
+#include "support/scratch_dir.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -36,12 +36,7 @@ std::vector<Pose> helix(std::size_t n, double last_u) {
 
 class PoseCsvReader : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spacecurve_pose_reader_" + std::to_string(::getpid()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = spacecurve::test::scratchDir("pose_reader"); }
   void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& text) {
     const std::string path = (dir_ / "poses.csv").string();

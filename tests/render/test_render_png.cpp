@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include "support/scratch_dir.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -90,11 +91,7 @@ std::set<std::string> entries(const fs::path& dir) {
 class RenderPng : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("spacecurve_render_" + std::to_string(::getpid()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = spacecurve::test::scratchDir("render");
     fs::copy_file(SPACECURVE_SAMPLES_DIR "/seed_table1.tsv", dir_ / "table1.tsv");
   }
   void TearDown() override { fs::remove_all(dir_); }
